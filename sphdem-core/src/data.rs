@@ -1,0 +1,248 @@
+//! The particle container (the seed's `CdataLL`): particles kept sorted by cell, their ghosts,
+//! the cell grid, the halo, and the loops of the user API, `traverse` and `neighbours_group`
+//! (seed section 4). Loops run on rayon threads and gather: each particle sums over its
+//! neighbours and writes only to itself, so threads never share a write.
+
+use crate::error::SimError;
+use crate::globals::Globals;
+use crate::halo::Halo;
+use crate::neighbours::{CellGrid, Neighbours};
+use crate::particle::Particle;
+use crate::vector::Vector;
+use rayon::prelude::*;
+
+/// All particles of this rank, their neighbour structure and the global variables.
+pub struct ParticleData<V: Vector> {
+    particles: Vec<Particle<V>>,
+    n_local: usize,
+    grid: CellGrid<V>,
+    scratch: Vec<Particle<V>>,
+    support: f64,
+    halo: Box<dyn Halo<V>>,
+    /// The global variables (time, step, dt, ...), passed to every user closure.
+    pub globals: Globals,
+}
+
+impl<V: Vector> ParticleData<V> {
+    /// A container for `particles` (all local), a kernel support radius (in units of h) and a halo.
+    pub fn new(
+        particles: Vec<Particle<V>>,
+        support: f64,
+        halo: Box<dyn Halo<V>>,
+        globals: Globals,
+    ) -> Self {
+        let n_local = particles.len();
+        ParticleData {
+            particles,
+            n_local,
+            grid: CellGrid::default(),
+            scratch: Vec::new(),
+            support,
+            halo,
+            globals,
+        }
+    }
+
+    /// The particles this rank owns.
+    pub fn locals(&self) -> &[Particle<V>] {
+        &self.particles[..self.n_local]
+    }
+
+    /// The particles this rank owns, mutably. Ghosts are refreshed at the next rebuild or
+    /// [`ParticleData::sync_ghosts`].
+    pub fn locals_mut(&mut self) -> &mut [Particle<V>] {
+        &mut self.particles[..self.n_local]
+    }
+
+    /// Owned particles followed by ghosts (what neighbour indices refer to).
+    pub fn all(&self) -> &[Particle<V>] {
+        &self.particles
+    }
+
+    /// The halo.
+    pub fn halo(&self) -> &dyn Halo<V> {
+        self.halo.as_ref()
+    }
+
+    /// The neighbours of local particle `i` (valid since the last rebuild).
+    #[inline(always)]
+    pub fn neighbours(&self, i: usize) -> Neighbours<'_, Particle<V>, V> {
+        let p = &self.particles[i];
+        Neighbours::new(&self.grid, &self.particles, i, p.r, p.h, self.support)
+    }
+
+    /// Replace the local particles (e.g. to insert or delete some in a hook); takes effect at once
+    /// and the neighbour structure is rebuilt.
+    pub fn set_locals(&mut self, particles: Vec<Particle<V>>) -> Result<(), SimError> {
+        self.particles = particles;
+        self.n_local = self.particles.len();
+        self.rebuild()
+    }
+
+    /// Apply `f` to every local particle accepted by `filter` (the seed's `traverse<F, If>`).
+    ///
+    /// ```
+    /// use glam::DVec3;
+    /// use sphdem_core::prelude::*;
+    ///
+    /// // the seed's addGravity (section 4)
+    /// fn add_gravity(p: &mut Particle<DVec3>, _g: &Globals) {
+    ///     p.ff.z -= 9.81;
+    ///     p.f.z -= 9.81;
+    /// }
+    ///
+    /// let p = Particle::sph(1, DVec3::splat(0.5), DVec3::ZERO, 1000.0, 1.0, 0.1);
+    /// let mut data = ParticleData::new(vec![p], 2.0, Box::new(SerialHalo::new(unit_box())), Globals::default());
+    /// data.traverse(add_gravity, if_sph);
+    /// assert_eq!(data.locals()[0].f.z, -9.81);
+    /// # fn unit_box() -> Boundaries<DVec3> {
+    /// #     Boundaries { lower: DVec3::ZERO, upper: DVec3::ONE, periodic: [false; 3], ghost: [0; 6], dens_drop: [0.0; 3] }
+    /// # }
+    /// ```
+    pub fn traverse<F, If>(&mut self, f: F, filter: If)
+    where
+        F: Fn(&mut Particle<V>, &Globals) + Sync,
+        If: Fn(&Particle<V>) -> bool + Sync,
+    {
+        let g = &self.globals;
+        self.particles[..self.n_local]
+            .par_iter_mut()
+            .filter(|p| filter(p))
+            .for_each(|p| f(p, g));
+        self.halo.sync_ghosts(&mut self.particles);
+    }
+
+    /// Apply `f` to every local particle accepted by `filter`, with an iterator over its
+    /// neighbours (the seed's `neighboursGroup<F, If>`). Neighbours are read as they were before the
+    /// call, so the result does not depend on the order particles are visited.
+    ///
+    /// ```
+    /// use glam::DVec2;
+    /// use sphdem_core::prelude::*;
+    /// use sphdem_core::kernel::{Normalised, Wendland};
+    ///
+    /// // the seed's calcDensity (section 4)
+    /// fn w(r: f64, h: f64) -> f64 { <Wendland as Normalised<DVec2>>::w(r, h) }
+    /// fn calc_density(p: &mut Particle<DVec2>, neighbours: Neighbours<'_, Particle<DVec2>, DVec2>, _g: &Globals) {
+    ///     p.dens = p.mass * w(0.0, p.h);
+    ///     for n in neighbours {
+    ///         if !if_sph_or_sph_boundary(n.p) { continue; }
+    ///         p.dens += n.p.mass * w(n.r, p.h);
+    ///     }
+    /// }
+    ///
+    /// // a periodic lattice of spacing 0.1 with mass ρ0·0.1², so the summed density is ≈ ρ0
+    /// let bounds = Boundaries { lower: DVec2::ZERO, upper: DVec2::ONE, periodic: [true, true, false],
+    ///                           ghost: [0; 6], dens_drop: [0.0; 3] };
+    /// let lattice = (0..100).map(|i| {
+    ///     let r = DVec2::new((i % 10) as f64 + 0.5, (i / 10) as f64 + 0.5) * 0.1;
+    ///     Particle::sph(i as u64, r, DVec2::ZERO, 0.0, 10.0, 0.15)
+    /// }).collect();
+    /// let mut data = ParticleData::new(lattice, 2.0, Box::new(SerialHalo::new(bounds)), Globals::default());
+    /// data.rebuild().unwrap();
+    /// data.neighbours_group(calc_density, if_sph_or_sph_boundary);
+    /// for p in data.locals() {
+    ///     assert!((p.dens - 1000.0).abs() < 5.0, "{}", p.dens);
+    /// }
+    /// ```
+    pub fn neighbours_group<F, If>(&mut self, f: F, filter: If)
+    where
+        F: Fn(&mut Particle<V>, Neighbours<'_, Particle<V>, V>, &Globals) + Sync,
+        If: Fn(&Particle<V>) -> bool + Sync,
+    {
+        let mut out = std::mem::take(&mut self.scratch);
+        out.clear();
+        out.extend_from_slice(&self.particles[..self.n_local]);
+        let this = &*self;
+        out.par_iter_mut().enumerate().for_each(|(i, p)| {
+            if filter(p) {
+                f(p, this.neighbours(i), &this.globals);
+            }
+        });
+        self.particles[..self.n_local].swap_with_slice(&mut out);
+        self.scratch = out;
+        self.halo.sync_ghosts(&mut self.particles);
+    }
+
+    /// Compute `out[i] = f(i, particle i, its neighbours)` for every local particle, in parallel.
+    /// The building block of the SPH sums: reads everything, writes only `out`.
+    pub fn gather<T, F>(&self, out: &mut Vec<T>, f: F)
+    where
+        T: Send + Default + Clone,
+        F: Fn(usize, &Particle<V>, Neighbours<'_, Particle<V>, V>) -> T + Sync,
+    {
+        out.clear();
+        out.resize(self.n_local, T::default());
+        out.par_iter_mut().enumerate().for_each(|(i, o)| {
+            *o = f(i, &self.particles[i], self.neighbours(i));
+        });
+    }
+
+    /// Apply `f` to every particle, ghosts included (for purely local updates such as the
+    /// equation of state, which then need no ghost synchronisation).
+    pub fn for_each_all<F>(&mut self, f: F)
+    where
+        F: Fn(&mut Particle<V>) + Sync + Send,
+    {
+        self.particles.par_iter_mut().for_each(f);
+    }
+
+    /// Refresh every ghost from its owner.
+    pub fn sync_ghosts(&mut self) {
+        self.halo.sync_ghosts(&mut self.particles);
+    }
+
+    /// The first local particle whose state is NaN or infinite, as a blow-up error.
+    pub fn check_finite(&self) -> Result<(), SimError> {
+        let bad = self.particles[..self.n_local].par_iter().find_first(|p| {
+            !(p.r.is_finite() && p.v.is_finite() && p.f.is_finite() && p.dens.is_finite())
+                || p.dens <= 0.0
+        });
+        match bad {
+            None => Ok(()),
+            Some(p) => Err(SimError::BlowUp {
+                step: self.globals.step,
+                time: self.globals.time,
+                tag: p.tag,
+                what: format!(
+                    "has a non-finite or non-positive state (r = {:?}, v = {:?}, dens = {:e})",
+                    p.r, p.v, p.dens
+                ),
+            }),
+        }
+    }
+
+    /// Rebuild the neighbour structure: migrate particles through the halo, sort the local
+    /// particles by cell (so pair loops touch memory in order), make ghosts within the kernel
+    /// support of the faces, and fill the cell grid with locals and ghosts.
+    pub fn rebuild(&mut self) -> Result<(), SimError> {
+        self.check_finite()?;
+        let (step, time) = (self.globals.step, self.globals.time);
+        self.particles.truncate(self.n_local);
+        self.halo.migrate(&mut self.particles, step, time)?;
+        self.n_local = self.particles.len();
+        let hmax_local = self
+            .particles
+            .iter()
+            .map(|p| p.h)
+            .fold(f64::MIN_POSITIVE, f64::max);
+        let hmax = -self.halo.min_all(-hmax_local);
+        let reach = self.support * hmax;
+        let (lower, upper) = self.halo.sub_domain();
+        let pad = V::from_slice(&[reach; 3]);
+        self.grid.reshape(lower - pad, upper + pad, reach);
+
+        // sort the locals by cell
+        let ps = &self.particles;
+        self.grid.fill(ps.len(), |i| (ps[i].r, ps[i].h));
+        self.scratch.clear();
+        self.scratch
+            .extend(self.grid.entries().iter().map(|e| self.particles[e.index as usize]));
+        std::mem::swap(&mut self.particles, &mut self.scratch);
+
+        self.halo.make_ghosts(&mut self.particles, reach);
+        let ps = &self.particles;
+        self.grid.fill(ps.len(), |i| (ps[i].r, ps[i].h));
+        Ok(())
+    }
+}

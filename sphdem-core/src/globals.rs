@@ -1,0 +1,33 @@
+//! The global variables of a run (the seed's `CglobalVars`).
+
+/// Wall-clock seconds spent in each phase of the step, accumulated since the run started.
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+pub struct Timers {
+    /// Whole steps.
+    pub step: f64,
+    /// Rebuilds: migration, sort by cell, ghosts, cell grid.
+    pub rebuild: f64,
+    /// Pressure and viscous forces.
+    pub force: f64,
+    /// Continuity equation.
+    pub continuity: f64,
+    /// Writing files.
+    pub io: f64,
+}
+
+/// The state of a run that is not per particle.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Globals {
+    /// Simulated time.
+    pub time: f64,
+    /// Number of SPH steps taken.
+    pub step: u64,
+    /// The last timestep (δ0 of the next step's first half; 0 before the first step).
+    pub dt: f64,
+    /// Number of the last output written (DDDDD of the file names).
+    pub out_step: u64,
+    /// Nine free values for the user, written to the Globals file (the seed's `custom[9]`).
+    pub custom: [f64; 9],
+    /// Wall-clock timers.
+    pub timers: Timers,
+}

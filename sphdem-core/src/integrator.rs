@@ -1,0 +1,290 @@
+//! The DKD leapfrog of the original (original-behaviour.md section 2.6) with its hooks.
+//!
+//! With δ0 the previous timestep and δ1 the new one, a step is
+//! - start:  r += δ0/2·v̂;  v0 = v;  v, v̂ += δ0/2·f;  ρ += δ0/2·dρ/dt;  t += δ0/2;  zero forces;
+//! - middle: rebuild; P = EOS(ρ); f += pressure + viscosity at the midpoint; δ1 = min of the
+//!   limits; v = v̂ = v0 + (δ0 + δ1)/2·f (×0.98 while t < DAMPTIME);
+//! - end:    r += δ1/2·v̂;  t += δ1/2;  rebuild;  dρ/dt at the end state;  ρ += δ1/2·dρ/dt.
+//!
+//! So positions follow r_{n+1} = r_n + δ0/2 v_n + δ1/2 v_{n+1} and velocities are kicked once by the
+//! midpoint force. The first step has δ0 = 0. sphBoundary particles drift with their v̂ and are
+//! never kicked. Everything a step needs is in the particles and `Globals`, so a run restarted
+//! from a restart file continues bit for bit.
+
+use crate::data::ParticleData;
+use crate::error::SimError;
+use crate::globals::Globals;
+use crate::halo::Halo;
+use crate::kernel::{KernelShape, Normalised};
+use crate::params::Params;
+use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
+use crate::scheme::Scheme;
+use crate::sph::continuity::dddt_term;
+use crate::sph::eos::tait_pressure;
+use crate::sph::pressure::pressure_term;
+use crate::sph::viscosity::{ViscConsts, Viscosity};
+use crate::sph::Pair;
+use crate::timestep;
+use crate::vector::Vector;
+use crate::hooks::CustomSim;
+use rayon::prelude::*;
+use std::marker::PhantomData;
+use std::time::Instant;
+
+/// What the force sum produces for one particle.
+#[derive(Copy, Clone, Debug, Default)]
+struct ForceSum<V: Vector> {
+    fp: V,
+    fv: V,
+    dt: f64,
+}
+
+/// A simulation: particles, parameters and the compile-time scheme `S`.
+pub struct Simulation<S: Scheme> {
+    /// The particles, their neighbour structure and the globals.
+    pub data: ParticleData<S::V>,
+    /// The run-time constants.
+    pub params: Params,
+    visc: ViscConsts,
+    inv_w_psep: f64,
+    forces: Vec<ForceSum<S::V>>,
+    dddt: Vec<f64>,
+    _scheme: PhantomData<S>,
+}
+
+/// The symmetrised pair quantities of (a, b) for kernel `K`.
+#[inline(always)]
+fn pair<K: Normalised<V>, V: Vector>(
+    a: &Particle<V>,
+    b: &Particle<V>,
+    dr: V,
+    r: f64,
+) -> Pair<V> {
+    let f = if a.h == b.h {
+        K::f(r, a.h)
+    } else {
+        0.5 * (K::f(r, a.h) + K::f(r, b.h))
+    };
+    Pair {
+        dr,
+        r,
+        dv: a.vhat - b.vhat,
+        grad_w: dr * f,
+        hbar: 0.5 * (a.h + b.h),
+    }
+}
+
+impl<S: Scheme> Simulation<S> {
+    /// A simulation of `particles` (all owned by this rank) with the halo `halo`.
+    pub fn new(
+        particles: Vec<Particle<S::V>>,
+        params: Params,
+        globals: Globals,
+        halo: Box<dyn Halo<S::V>>,
+    ) -> Result<Self, SimError> {
+        params.validate()?;
+        if params.ndim != S::V::NDIM {
+            return Err(SimError::Config(format!(
+                "the data is {}-dimensional but this program was built for NDIM = {}",
+                params.ndim,
+                S::V::NDIM
+            )));
+        }
+        let support = <S::Kernel as KernelShape>::SUPPORT;
+        let visc = ViscConsts::new::<S::Kernel, S::V>(params.viscosity, params.spsound);
+        let inv_w_psep = 1.0 / <S::Kernel as KernelShape>::k(1.0 / params.hfac);
+        let mut sim = Simulation {
+            data: ParticleData::new(particles, support, halo, globals),
+            params,
+            visc,
+            inv_w_psep,
+            forces: Vec::new(),
+            dddt: Vec::new(),
+            _scheme: PhantomData,
+        };
+        sim.data.rebuild()?;
+        Ok(sim)
+    }
+
+    /// The global variables.
+    pub fn globals(&self) -> &Globals {
+        &self.data.globals
+    }
+
+    /// One full step with the user's hooks.
+    pub fn step(&mut self, hooks: &mut impl CustomSim<S::V>) -> Result<(), SimError> {
+        let t0 = Instant::now();
+        hooks.before_start(&mut self.data);
+        self.start();
+        hooks.before_middle(&mut self.data);
+        self.middle()?;
+        hooks.before_end(&mut self.data);
+        self.end()?;
+        hooks.after_end(&mut self.data);
+        self.data.check_finite()?;
+        self.data.globals.timers.step += t0.elapsed().as_secs_f64();
+        Ok(())
+    }
+
+    /// First half drift and the velocity predictor.
+    fn start(&mut self) {
+        let half = 0.5 * self.data.globals.dt;
+        self.data.locals_mut().par_iter_mut().for_each(|p| {
+            match p.iam {
+                Kind::Sph => {
+                    p.r += p.vhat * half;
+                    p.v0 = p.v;
+                    p.v += p.f * half;
+                    p.vhat += p.f * half;
+                }
+                Kind::SphBoundary => {
+                    p.r += p.vhat * half;
+                    p.v0 = p.v;
+                }
+                _ => {}
+            }
+            if if_sph_or_sph_boundary(p) {
+                p.dens += p.dddt * half;
+            }
+            p.f = S::V::ZERO;
+            p.fp = S::V::ZERO;
+            p.fv = S::V::ZERO;
+            p.fb = S::V::ZERO;
+            p.ff = S::V::ZERO;
+        });
+        self.data.globals.time += half;
+    }
+
+    /// Rebuild, midpoint forces, new timestep, kick.
+    fn middle(&mut self) -> Result<(), SimError> {
+        self.timed_rebuild()?;
+        let t0 = Instant::now();
+        let dt_force = self.compute_forces();
+        let g = &self.data.globals;
+        let p = &self.params;
+        let dt = self
+            .data
+            .halo()
+            .min_all(dt_force)
+            .min(p.output_interval());
+        let kick = 0.5 * (g.dt + dt);
+        let damp = if g.time < p.damptime { 0.98 } else { 1.0 };
+        self.data.locals_mut().par_iter_mut().for_each(|p| {
+            if p.iam == Kind::Sph {
+                p.v = (p.v0 + p.f * kick) * damp;
+                p.vhat = p.v;
+            }
+        });
+        self.data.globals.dt = dt;
+        self.data.globals.timers.force += t0.elapsed().as_secs_f64();
+        Ok(())
+    }
+
+    /// Second half drift, rebuild, continuity, density update.
+    fn end(&mut self) -> Result<(), SimError> {
+        let half = 0.5 * self.data.globals.dt;
+        self.data.locals_mut().par_iter_mut().for_each(|p| {
+            if if_sph_or_sph_boundary(p) {
+                p.r += p.vhat * half;
+            }
+        });
+        self.data.globals.time += half;
+        self.timed_rebuild()?;
+        let t0 = Instant::now();
+        self.compute_dddt();
+        self.data.locals_mut().par_iter_mut().for_each(|p| {
+            if if_sph_or_sph_boundary(p) {
+                p.dens += p.dddt * half;
+            }
+        });
+        self.data.globals.step += 1;
+        self.data.globals.timers.continuity += t0.elapsed().as_secs_f64();
+        Ok(())
+    }
+
+    fn timed_rebuild(&mut self) -> Result<(), SimError> {
+        let t0 = Instant::now();
+        self.data.rebuild()?;
+        self.data.globals.timers.rebuild += t0.elapsed().as_secs_f64();
+        Ok(())
+    }
+
+    /// Pressure from the EOS, then pressure and viscous accelerations on every fluid particle,
+    /// added to `f`. Returns the smallest local timestep limit.
+    fn compute_forces(&mut self) -> f64 {
+        let p = &self.params;
+        let (prb, refd, gamma) = (p.prb, p.refd, p.gamma);
+        self.data.for_each_all(|q| {
+            q.press = tait_pressure(q.dens, prb, refd, gamma);
+            q.pdr2 = q.press / (q.dens * q.dens);
+        });
+        let visc = self.visc;
+        let cfl = self.params.cfl;
+        let inv_w_psep = self.inv_w_psep;
+        let mut forces = std::mem::take(&mut self.forces);
+        self.data.gather(&mut forces, |_, a, neighbours| {
+            let mut sum = ForceSum {
+                dt: timestep::viscous(
+                    <S::Viscosity as Viscosity<S::V>>::DIFFUSION_FACTOR,
+                    a.h,
+                    visc.nu,
+                ),
+                ..Default::default()
+            };
+            if a.iam != Kind::Sph {
+                return sum;
+            }
+            for n in neighbours {
+                let b = n.p;
+                if !if_sph_or_sph_boundary(b) {
+                    continue;
+                }
+                let pr = pair::<S::Kernel, S::V>(a, b, n.dr, n.r);
+                let anticlumping = if S::ANTICLUMPING {
+                    Some(<S::Kernel as KernelShape>::k(n.r / pr.hbar) * inv_w_psep)
+                } else {
+                    None
+                };
+                sum.fp += pressure_term(&pr, b.mass, a.pdr2, b.pdr2, anticlumping);
+                let (fv, vsig) = S::Viscosity::accel(&pr, a.dens, b.dens, b.mass, &visc);
+                sum.fv += fv;
+                sum.dt = sum.dt.min(timestep::cfl(cfl, pr.hbar, vsig));
+            }
+            sum
+        });
+        let dt = self
+            .data
+            .locals_mut()
+            .par_iter_mut()
+            .zip(forces.par_iter())
+            .map(|(p, s)| {
+                p.fp = s.fp;
+                p.fv = s.fv;
+                p.f += s.fp + s.fv;
+                s.dt.min(timestep::acceleration(p.h, p.f.norm()))
+            })
+            .reduce(|| f64::INFINITY, f64::min);
+        self.forces = forces;
+        dt
+    }
+
+    /// dρ/dt of every fluid and SPH-boundary particle from the continuity equation.
+    fn compute_dddt(&mut self) {
+        let mut dddt = std::mem::take(&mut self.dddt);
+        self.data.gather(&mut dddt, |_, a, neighbours| {
+            if !if_sph_or_sph_boundary(a) {
+                return 0.0;
+            }
+            neighbours
+                .filter(|n| if_sph_or_sph_boundary(n.p))
+                .map(|n| dddt_term(&pair::<S::Kernel, S::V>(a, n.p, n.dr, n.r), n.p.mass))
+                .sum()
+        });
+        self.data
+            .locals_mut()
+            .par_iter_mut()
+            .zip(dddt.par_iter())
+            .for_each(|(p, d)| p.dddt = *d);
+        self.dddt = dddt;
+    }
+}

@@ -1,0 +1,98 @@
+//! SPH smoothing kernels (seed section 3.1.4; original-behaviour.md section 2.1).
+//!
+//! Every kernel is written as a dimensionless shape K(q), q = r/h, with compact support
+//! `SUPPORT`·h, and a normalisation σ_d per dimension:
+//!
+//! W(r, h) = σ_d h^{-d} K(r/h),  ∇_a W = r_ab F(r, h),  F = σ_d h^{-(d+2)} K'(q)/q.
+//!
+//! The normalisation is the trait [`Normalised<V>`], implemented only for the dimensions a kernel
+//! supports, so using a kernel in a dimension it lacks is a compile error:
+//!
+//! ```compile_fail
+//! use sphdem_core::kernel::{Normalised, Wendland};
+//! use sphdem_core::vector::Vec1;
+//! // Wendland C2 (2-q)^4(1+2q) is defined for 2D and 3D only.
+//! let _ = <Wendland as Normalised<Vec1>>::SIGMA;
+//! ```
+
+mod cubic_spline;
+mod hann;
+mod quintic;
+mod wendland;
+
+pub use cubic_spline::CubicSpline;
+pub use hann::Hann;
+pub use quintic::Quintic;
+pub use wendland::Wendland;
+
+use crate::vector::Vector;
+
+/// The dimensionless shape K(q) of a kernel with compact support `SUPPORT` (in units of h).
+pub trait KernelShape: Send + Sync + 'static {
+    /// Radius of the support in units of h (2 for cubic, Wendland, Hann; 3 for quintic).
+    const SUPPORT: f64;
+    /// Human-readable name, written to file headers and reports.
+    const NAME: &'static str;
+    /// Unnormalised shape K(q) for q ≥ 0 (zero beyond the support).
+    fn k(q: f64) -> f64;
+    /// Derivative K'(q) (zero beyond the support).
+    fn dk(q: f64) -> f64;
+}
+
+/// A kernel shape together with its normalisation σ_d in the dimension of `V`.
+pub trait Normalised<V: Vector>: KernelShape {
+    /// σ_d such that ∫ σ_d h^{-d} K(|r|/h) dV = 1 in d = `V::NDIM` dimensions.
+    const SIGMA: f64;
+
+    /// W(r, h) = σ_d h^{-d} K(r/h).
+    #[inline(always)]
+    fn w(r: f64, h: f64) -> f64 {
+        let hinv = 1.0 / h;
+        Self::SIGMA * hinv.powi(V::NDIM as i32) * Self::k(r * hinv)
+    }
+
+    /// F(r, h) = σ_d h^{-(d+2)} K'(q)/q, so that ∇_a W(r_ab, h) = r_ab F (F = 0 at r = 0).
+    #[inline(always)]
+    fn f(r: f64, h: f64) -> f64 {
+        if r <= 0.0 {
+            return 0.0;
+        }
+        let hinv = 1.0 / h;
+        let q = r * hinv;
+        Self::SIGMA * hinv.powi(V::NDIM as i32 + 2) * Self::dk(q) / q
+    }
+
+    /// ∂W/∂h = -σ_d h^{-(d+1)} (d K(q) + q K'(q)), used by the grad-h (Ω) correction.
+    #[inline(always)]
+    fn dw_dh(r: f64, h: f64) -> f64 {
+        let hinv = 1.0 / h;
+        let q = r * hinv;
+        let d = V::NDIM as f64;
+        -Self::SIGMA * hinv.powi(V::NDIM as i32 + 1) * (d * Self::k(q) + q * Self::dk(q))
+    }
+}
+
+/// Surface measure of the unit sphere in d dimensions: S_1 = 2, S_2 = 2π, S_3 = 4π.
+pub fn unit_sphere_surface(ndim: usize) -> f64 {
+    match ndim {
+        1 => 2.0,
+        2 => 2.0 * std::f64::consts::PI,
+        _ => 4.0 * std::f64::consts::PI,
+    }
+}
+
+/// Radial moment M_n = S_d σ_d ∫_0^SUPPORT q^{d-1+n} K(q) dq, by composite Simpson with 20 000
+/// intervals. M_0 = 1 for a correctly normalised kernel; M_1 = ⟨q⟩ enters the Monaghan viscosity
+/// coefficient (see `sph::viscosity::monaghan`).
+pub fn radial_moment<K: Normalised<V>, V: Vector>(n: i32) -> f64 {
+    let steps = 20_000;
+    let dq = K::SUPPORT / steps as f64;
+    let d = V::NDIM as i32;
+    let g = |q: f64| q.powi(d - 1 + n) * K::k(q);
+    let mut sum = g(0.0) + g(K::SUPPORT);
+    for i in 1..steps {
+        let q = i as f64 * dq;
+        sum += if i % 2 == 1 { 4.0 } else { 2.0 } * g(q);
+    }
+    unit_sphere_surface(V::NDIM) * K::SIGMA * sum * dq / 3.0
+}

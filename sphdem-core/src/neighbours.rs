@@ -1,0 +1,250 @@
+//! Cell-grid neighbour search (original-behaviour.md section 3, "Cell grid"), generic over NDIM.
+//!
+//! Space is cut into cubic cells of side ≥ `SUPPORT`·max h. Every particle (local or ghost) gets an
+//! [`Entry`] (position, h, index) in one array sorted by cell with a counting sort, so the
+//! candidates of a particle are the 3^d surrounding cells and, because cells are numbered with x
+//! fastest, the three cells of each x-row are one contiguous slice: 1 slice in 1D, 3 in 2D, 9 in 3D.
+//! The grid knows nothing of SPH: it only answers "which entries lie within a radius".
+
+use crate::vector::Vector;
+
+/// What the grid stores for each particle: read sequentially in the pair loops.
+#[derive(Copy, Clone, Debug, Default)]
+pub struct Entry<V: Vector> {
+    /// Position.
+    pub r: V,
+    /// Smoothing length.
+    pub h: f64,
+    /// Index of the particle in the particle array.
+    pub index: u32,
+}
+
+/// A regular grid of cells over a box, with entries sorted by cell.
+#[derive(Clone, Debug, Default)]
+pub struct CellGrid<V: Vector> {
+    lower: V,
+    inv_cell: f64,
+    dims: [usize; 3],
+    cell_start: Vec<u32>,
+    entries: Vec<Entry<V>>,
+    cell_of: Vec<u32>,
+}
+
+impl<V: Vector> CellGrid<V> {
+    /// Number of cells along each axis (1 for axes beyond NDIM).
+    pub fn dims(&self) -> [usize; 3] {
+        self.dims
+    }
+
+    /// Lay out cells of side at least `cell_size` over the box [lower, upper].
+    pub fn reshape(&mut self, lower: V, upper: V, cell_size: f64) {
+        let mut dims = [1usize; 3];
+        for (d, n) in dims.iter_mut().enumerate().take(V::NDIM) {
+            let len = upper.get(d) - lower.get(d);
+            *n = ((len / cell_size).floor() as usize).max(1);
+        }
+        // Cells are cubes: use the largest side that fits `cell_size` on every axis.
+        let side = (0..V::NDIM)
+            .map(|d| (upper.get(d) - lower.get(d)) / dims[d] as f64)
+            .fold(f64::INFINITY, f64::min)
+            .max(cell_size);
+        for (d, n) in dims.iter_mut().enumerate().take(V::NDIM) {
+            *n = (((upper.get(d) - lower.get(d)) / side).ceil() as usize).max(1);
+        }
+        self.lower = lower;
+        self.inv_cell = 1.0 / side;
+        self.dims = dims;
+    }
+
+    /// Integer cell coordinates of a position, clamped into the grid.
+    #[inline(always)]
+    fn coords(&self, r: V) -> [usize; 3] {
+        let mut c = [0usize; 3];
+        for (d, cd) in c.iter_mut().enumerate().take(V::NDIM) {
+            let x = ((r.get(d) - self.lower.get(d)) * self.inv_cell).floor();
+            *cd = (x.max(0.0) as usize).min(self.dims[d] - 1);
+        }
+        c
+    }
+
+    #[inline(always)]
+    fn linear(&self, c: [usize; 3]) -> usize {
+        c[0] + self.dims[0] * (c[1] + self.dims[1] * c[2])
+    }
+
+    /// The linear cell index of a position (used to sort particles by cell).
+    #[inline(always)]
+    pub fn cell_index(&self, r: V) -> usize {
+        self.linear(self.coords(r))
+    }
+
+    /// Total number of cells.
+    pub fn num_cells(&self) -> usize {
+        self.dims[0] * self.dims[1] * self.dims[2]
+    }
+
+    /// Fill the grid with `n` points, `point(i) = (r, h)`, by counting sort on the cell index
+    /// (stable: points in one cell keep their order). Allocates only when the number of points or
+    /// cells grows.
+    pub fn fill(&mut self, n: usize, point: impl Fn(usize) -> (V, f64)) {
+        let ncell = self.num_cells();
+        self.cell_start.clear();
+        self.cell_start.resize(ncell + 1, 0);
+        self.cell_of.clear();
+        for i in 0..n {
+            let c = self.cell_index(point(i).0);
+            self.cell_of.push(c as u32);
+            self.cell_start[c + 1] += 1;
+        }
+        for c in 0..ncell {
+            self.cell_start[c + 1] += self.cell_start[c];
+        }
+        self.entries.clear();
+        self.entries.resize(self.cell_of.len(), Entry::default());
+        // cell_start[c] is used as the write cursor of cell c, then restored.
+        for i in 0..n {
+            let (r, h) = point(i);
+            let c = self.cell_of[i] as usize;
+            let slot = self.cell_start[c] as usize;
+            self.entries[slot] = Entry {
+                r,
+                h,
+                index: i as u32,
+            };
+            self.cell_start[c] += 1;
+        }
+        for c in (1..=ncell).rev() {
+            self.cell_start[c] = self.cell_start[c - 1];
+        }
+        self.cell_start[0] = 0;
+    }
+
+    /// The entries in cell order.
+    pub fn entries(&self) -> &[Entry<V>] {
+        &self.entries
+    }
+
+    /// The (at most 9) contiguous slices of `entries` covering the 3^d cells around `r`.
+    #[inline(always)]
+    pub fn rows(&self, r: V) -> RowRanges {
+        let c = self.coords(r);
+        let mut out = RowRanges {
+            ranges: [(0, 0); 9],
+            len: 0,
+        };
+        let span = |cd: usize, n: usize| (cd.saturating_sub(1), (cd + 1).min(n - 1));
+        let (x0, x1) = span(c[0], self.dims[0]);
+        let (y0, y1) = if V::NDIM >= 2 {
+            span(c[1], self.dims[1])
+        } else {
+            (0, 0)
+        };
+        let (z0, z1) = if V::NDIM >= 3 {
+            span(c[2], self.dims[2])
+        } else {
+            (0, 0)
+        };
+        for z in z0..=z1 {
+            for y in y0..=y1 {
+                let a = self.cell_start[self.linear([x0, y, z])];
+                let b = self.cell_start[self.linear([x1, y, z]) + 1];
+                out.ranges[out.len] = (a, b);
+                out.len += 1;
+            }
+        }
+        out
+    }
+}
+
+/// Up to 9 half-open ranges [start, end) into the entry array.
+#[derive(Copy, Clone, Debug)]
+pub struct RowRanges {
+    ranges: [(u32, u32); 9],
+    len: usize,
+}
+
+/// One neighbour b of a particle a: the particle, r_ab = r_a − r_b and |r_ab|.
+#[derive(Copy, Clone, Debug)]
+pub struct Neighbour<'a, P, V: Vector> {
+    /// The neighbouring particle.
+    pub p: &'a P,
+    /// Its index in the particle array.
+    pub index: usize,
+    /// r_ab = r_a − r_b.
+    pub dr: V,
+    /// |r_ab|.
+    pub r: f64,
+}
+
+/// Iterator over the neighbours of one particle: every other particle b with
+/// |r_ab| < `support`·max(h_a, h_b) (the original's neighbour test, section 2.1).
+pub struct Neighbours<'a, P, V: Vector> {
+    entries: &'a [Entry<V>],
+    particles: &'a [P],
+    rows: RowRanges,
+    row: usize,
+    pos: u32,
+    end: u32,
+    r: V,
+    h: f64,
+    me: u32,
+    support: f64,
+}
+
+impl<'a, P, V: Vector> Neighbours<'a, P, V> {
+    /// The neighbours of the particle `me` at `r` with smoothing length `h`.
+    #[inline(always)]
+    pub fn new(
+        grid: &'a CellGrid<V>,
+        particles: &'a [P],
+        me: usize,
+        r: V,
+        h: f64,
+        support: f64,
+    ) -> Self {
+        let rows = grid.rows(r);
+        let (pos, end) = rows.ranges[0];
+        Neighbours {
+            entries: &grid.entries,
+            particles,
+            rows,
+            row: 0,
+            pos,
+            end,
+            r,
+            h,
+            me: me as u32,
+            support,
+        }
+    }
+}
+
+impl<'a, P, V: Vector> Iterator for Neighbours<'a, P, V> {
+    type Item = Neighbour<'a, P, V>;
+    #[inline(always)]
+    fn next(&mut self) -> Option<Self::Item> {
+        loop {
+            while self.pos < self.end {
+                let e = &self.entries[self.pos as usize];
+                self.pos += 1;
+                let dr = self.r - e.r;
+                let r2 = dr.norm2();
+                let reach = self.support * self.h.max(e.h);
+                if r2 < reach * reach && e.index != self.me {
+                    let index = e.index as usize;
+                    return Some(Neighbour {
+                        p: &self.particles[index],
+                        index,
+                        dr,
+                        r: r2.sqrt(),
+                    });
+                }
+            }
+            self.row += 1;
+            if self.row >= self.rows.len {
+                return None;
+            }
+            (self.pos, self.end) = self.rows.ranges[self.row];
+        }
+    }
+}

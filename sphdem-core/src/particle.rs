@@ -1,0 +1,120 @@
+//! The particle of the seed (`Cparticle`, original-behaviour.md section 1) and its kinds.
+
+use crate::vector::Vector;
+
+/// What a particle is (the seed's `iam`). The integer values are those of the original code and
+/// are written to the `iam` array of every output file.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, Default)]
+#[repr(i32)]
+pub enum Kind {
+    /// A fluid particle: density by continuity, pressure and viscous forces, moves with v̂.
+    #[default]
+    Sph = 0,
+    /// A boundary particle that takes part in the SPH sums, evolves its density, and drifts with a
+    /// prescribed v̂ (never kicked).
+    SphBoundary = 1,
+    /// A particle that never moves.
+    Immovable = 2,
+    /// A repulsive (Lennard-Jones-type) boundary particle.
+    Boundary = 3,
+    /// A ghost copy (only inside a halo, never in a file).
+    Ghost = 4,
+    /// A DEM particle.
+    Dem = 11,
+    /// A DEM boundary particle.
+    DemBoundary = 12,
+}
+
+impl Kind {
+    /// The kind with the original's integer code, if any.
+    pub fn from_code(code: i32) -> Option<Kind> {
+        Some(match code {
+            0 => Kind::Sph,
+            1 => Kind::SphBoundary,
+            2 => Kind::Immovable,
+            3 => Kind::Boundary,
+            4 => Kind::Ghost,
+            11 => Kind::Dem,
+            12 => Kind::DemBoundary,
+            _ => return None,
+        })
+    }
+}
+
+/// One particle. Accelerations are stored per unit mass: `f` is the total, and `fp` (pressure),
+/// `fv` (viscous), `fb` (boundary) and `ff` (body / user) are its parts.
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+pub struct Particle<V: Vector> {
+    /// Unique identifier, conserved through migration and restarts.
+    pub tag: u64,
+    /// The particle's kind.
+    pub iam: Kind,
+    /// Position.
+    pub r: V,
+    /// Velocity (the "true" velocity, used for viscosity and kinetic energy).
+    pub v: V,
+    /// Velocity at the start of the step (v0 of the leapfrog).
+    pub v0: V,
+    /// Advection velocity v̂ (moves the particle; prescribed wall velocity for boundaries).
+    pub vhat: V,
+    /// Total acceleration.
+    pub f: V,
+    /// Pressure acceleration.
+    pub fp: V,
+    /// Viscous acceleration.
+    pub fv: V,
+    /// Boundary acceleration.
+    pub fb: V,
+    /// Body (user) acceleration, e.g. gravity.
+    pub ff: V,
+    /// Density ρ.
+    pub dens: f64,
+    /// Rate of change of density dρ/dt.
+    pub dddt: f64,
+    /// Pressure P.
+    pub press: f64,
+    /// P/ρ², cached for the pressure sum.
+    pub pdr2: f64,
+    /// Smoothing length h.
+    pub h: f64,
+    /// Mass m.
+    pub mass: f64,
+    /// A free scalar for users (the Taylor–Green project writes the exact pressure here).
+    pub colour: f64,
+}
+
+impl<V: Vector> Particle<V> {
+    /// A fluid particle at `r` with velocity `v`, density, mass and smoothing length.
+    pub fn sph(tag: u64, r: V, v: V, dens: f64, mass: f64, h: f64) -> Self {
+        Particle {
+            tag,
+            iam: Kind::Sph,
+            r,
+            v,
+            v0: v,
+            vhat: v,
+            dens,
+            mass,
+            h,
+            ..Default::default()
+        }
+    }
+}
+
+/// Filter of the seed's `Nsph::ifSph`: fluid particles only.
+#[inline(always)]
+pub fn if_sph<V: Vector>(p: &Particle<V>) -> bool {
+    p.iam == Kind::Sph
+}
+
+/// Filter of the seed's `ifSphOrSphBoundary`: fluid and SPH-boundary particles.
+#[inline(always)]
+pub fn if_sph_or_sph_boundary<V: Vector>(p: &Particle<V>) -> bool {
+    matches!(p.iam, Kind::Sph | Kind::SphBoundary)
+}
+
+/// Filter that accepts every particle.
+#[inline(always)]
+pub fn if_all<V: Vector>(_p: &Particle<V>) -> bool {
+    true
+}

@@ -1,0 +1,21 @@
+//! The compile-time configuration of a simulation (DESIGN.md, "Compile-time options, zero cost").
+//!
+//! A project's `customConstants.rs` implements [`Scheme`]; its cargo features (the seed's
+//! `#define`s) choose the associated types. Every formula is generic over the scheme, so an option
+//! a scene does not use is never compiled into its loops.
+
+use crate::kernel::Normalised;
+use crate::sph::viscosity::Viscosity;
+use crate::vector::Vector;
+
+/// The types and switches that are fixed when a project is compiled.
+pub trait Scheme: Send + Sync + 'static {
+    /// The vector type, hence NDIM (`DVec2` for `NDIM 2`, ...).
+    type V: Vector;
+    /// The smoothing kernel (`CubicSpline`, or `Wendland` with `WENDLAND`, ...).
+    type Kernel: Normalised<Self::V>;
+    /// The viscosity term (`Monaghan` with `VISC_MONAGHAN`, `Morris` with `VISC_MORRIS`).
+    type Viscosity: Viscosity<Self::V>;
+    /// Monaghan's anti-clumping term in the pressure force (off with `NO_ANTICLUMPING`).
+    const ANTICLUMPING: bool;
+}

@@ -1,0 +1,25 @@
+//! The weakly compressible SPH terms (original-behaviour.md section 2.2–2.3), each as a pure
+//! function of one particle pair, so the loops that apply them are written once (see `data`).
+
+pub mod continuity;
+pub mod eos;
+pub mod pressure;
+pub mod viscosity;
+
+use crate::vector::Vector;
+
+/// What every pair term needs about a pair (a, b): r_ab, |r_ab|, v̂_ab, the symmetrised kernel
+/// gradient ∇_a W_ab = ½[∇W(h_a) + ∇W(h_b)] and h̄ = (h_a + h_b)/2.
+#[derive(Copy, Clone, Debug)]
+pub struct Pair<V: Vector> {
+    /// r_ab = r_a − r_b.
+    pub dr: V,
+    /// |r_ab|.
+    pub r: f64,
+    /// v̂_ab = v̂_a − v̂_b.
+    pub dv: V,
+    /// ∇_a W_ab (symmetrised in h).
+    pub grad_w: V,
+    /// h̄ = (h_a + h_b)/2.
+    pub hbar: f64,
+}

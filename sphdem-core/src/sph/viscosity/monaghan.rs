@@ -1,0 +1,27 @@
+//! Monaghan's viscosity (Monaghan 1997, 2005 eq. 4.7), seed option `VISC_MONAGHAN`.
+
+use super::{ViscConsts, Viscosity};
+use crate::sph::Pair;
+use crate::vector::Vector;
+
+/// a_a = Σ_b m_b α v_sig w_ab /(ρ_a + ρ_b) ∇_a W_ab, w_ab = v̂_ab·r̂_ab, v_sig = 2c + 2|w_ab|.
+///
+/// α is set from the kinematic viscosity so that the continuum limit of the sum is ν∇²v (+2ν∇∇·v):
+/// expanding v_b to second order gives ν = α v_sig h (d+1)⟨q⟩/(4d(d+2)) with ⟨q⟩ the kernel's first
+/// radial moment, so with v_sig → 2c, α = 2d(d+2)ν/((d+1)⟨q⟩ c h̄). For the 2D cubic spline this is
+/// the original's α = (112/15)ν/(cH); the original used that 2D-cubic value for every kernel and
+/// dimension (bug 5 of section 7), here it follows the kernel.
+#[derive(Copy, Clone, Debug, Default)]
+pub struct Monaghan;
+
+impl<V: Vector> Viscosity<V> for Monaghan {
+    const NAME: &'static str = "Monaghan";
+    const DIFFUSION_FACTOR: f64 = 0.06;
+    #[inline(always)]
+    fn accel(pair: &Pair<V>, rho_a: f64, rho_b: f64, m_b: f64, k: &ViscConsts) -> (V, f64) {
+        let w = pair.dv.dot(pair.dr) / pair.r;
+        let vsig = 2.0 * k.c + 2.0 * w.abs();
+        let alpha = k.monaghan_k * k.nu / (k.c * pair.hbar);
+        (pair.grad_w * (m_b * alpha * vsig * w / (rho_a + rho_b)), vsig)
+    }
+}
