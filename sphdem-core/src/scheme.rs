@@ -18,4 +18,8 @@ pub trait Scheme: Send + Sync + 'static {
     type Viscosity: Viscosity<Self::V>;
     /// Monaghan's anti-clumping term in the pressure force (off with `NO_ANTICLUMPING`).
     const ANTICLUMPING: bool;
+    /// TIME_OVERIDE / START_TIME: the time a run starts from, instead of the restart's.
+    const TIME_OVERIDE: Option<f64> = None;
+    /// NSTEP_OVERIDE / START_NSTEP: the step number a run starts from, instead of the restart's.
+    const NSTEP_OVERIDE: Option<u64> = None;
 }

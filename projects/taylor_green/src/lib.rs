@@ -1,1 +1,200 @@
+//! # The Taylor–Green vortex
+//!
+//! A periodic array of decaying vortices in [0,1]², the seed's template project. The exact
+//! solution of the incompressible Navier–Stokes equations is
+//!
+//! u = −V cos(2πx) sin(2πy) e^{−8π²νt},  v = V sin(2πx) cos(2πy) e^{−8π²νt},
+//! p = −¼ρV²(cos4πx + cos4πy) e^{−16π²νt},
+//!
+//! so max|v| decays as e^{−8π²νt} (ν = V L/Re). This crate holds the case (scheme, parameters,
+//! initial particles, analytic solution); `src/bin` the `setup` and `run` programs.
 
+#[path = "customConstants.rs"]
+pub mod custom_constants;
+
+use custom_constants::*;
+use sphdem_core::hooks::{CustomOutput, CustomSim};
+use sphdem_core::params::Params;
+use sphdem_core::prelude::{if_sph, Globals, Particle, ParticleData, Scheme};
+use sphdem_core::vector::Vector;
+
+#[cfg(all(feature = "VISC_MONAGHAN", feature = "VISC_MORRIS"))]
+compile_error!("choose one viscosity: VISC_MONAGHAN or VISC_MORRIS, not both");
+#[cfg(not(any(feature = "VISC_MONAGHAN", feature = "VISC_MORRIS")))]
+compile_error!("choose a viscosity: enable VISC_MONAGHAN or VISC_MORRIS");
+#[cfg(any(
+    all(feature = "WENDLAND", feature = "QUINTIC"),
+    all(feature = "WENDLAND", feature = "HANN"),
+    all(feature = "QUINTIC", feature = "HANN")
+))]
+compile_error!("choose at most one kernel: WENDLAND, QUINTIC or HANN");
+
+/// The compile-time scheme of this project (the #defines of customConstants.h).
+pub struct TaylorGreen;
+
+impl Scheme for TaylorGreen {
+    type V = Vect;
+    #[cfg(feature = "WENDLAND")]
+    type Kernel = sphdem_core::kernel::Wendland;
+    #[cfg(feature = "QUINTIC")]
+    type Kernel = sphdem_core::kernel::Quintic;
+    #[cfg(feature = "HANN")]
+    type Kernel = sphdem_core::kernel::Hann;
+    #[cfg(not(any(feature = "WENDLAND", feature = "QUINTIC", feature = "HANN")))]
+    type Kernel = sphdem_core::kernel::CubicSpline;
+    #[cfg(feature = "VISC_MONAGHAN")]
+    type Viscosity = sphdem_core::sph::viscosity::Monaghan;
+    #[cfg(all(feature = "VISC_MORRIS", not(feature = "VISC_MONAGHAN")))]
+    type Viscosity = sphdem_core::sph::viscosity::Morris;
+    const ANTICLUMPING: bool = cfg!(not(feature = "NO_ANTICLUMPING"));
+    const TIME_OVERIDE: Option<f64> = if TIME_OVERIDE { Some(START_TIME) } else { None };
+    const NSTEP_OVERIDE: Option<u64> = if NSTEP_OVERIDE { Some(START_NSTEP) } else { None };
+}
+
+/// The values a sweep may change without editing customConstants.rs.
+#[derive(Clone, Debug, PartialEq, clap::Args)]
+pub struct Case {
+    /// Particles along each side (NX = NY)
+    #[arg(long, default_value_t = NX)]
+    pub nx: usize,
+    /// Reynolds number VREF·L/ν
+    #[arg(long, default_value_t = REYNOLDS_NUMBER)]
+    pub re: f64,
+    /// CFL factor of the timestep
+    #[arg(long, default_value_t = CFL)]
+    pub cfl: f64,
+    /// Random displacement of the initial positions, as a fraction of PSEP
+    #[arg(long, default_value_t = 0.0)]
+    pub noise: f64,
+    /// End time
+    #[arg(long, default_value_t = MAXTIME)]
+    pub maxtime: f64,
+    /// Number of outputs over [0, maxtime]
+    #[arg(long, default_value_t = OUTSTEP)]
+    pub outstep: u64,
+}
+
+impl Default for Case {
+    fn default() -> Self {
+        Case {
+            nx: NX,
+            re: REYNOLDS_NUMBER,
+            cfl: CFL,
+            noise: 0.0,
+            maxtime: MAXTIME,
+            outstep: OUTSTEP,
+        }
+    }
+}
+
+/// The run-time parameters of a case.
+pub fn params(case: &Case) -> Params {
+    let pad = |a: [f64; NDIM]| [a[0], a[1], 0.0];
+    Params {
+        ndim: NDIM,
+        rmin: pad(RMIN),
+        rmax: pad(RMAX),
+        periodic: [PERIODIC[0], PERIODIC[1], false],
+        ghost: [GHOST[0], GHOST[1], GHOST[2], GHOST[3], 0, 0],
+        dens_drop: pad(DENS_DROP),
+        gamma: GAMMA,
+        prb: prb(),
+        refd: REFD,
+        dens: DENS,
+        spsound: SPSOUND,
+        viscosity: viscosity(case.re),
+        hfac: HFAC,
+        psep: psep(case.nx),
+        cfl: case.cfl,
+        maxtime: case.maxtime,
+        damptime: DAMPTIME,
+        outstep: case.outstep,
+        restart_every_n_steps: RESTART_EVERY_N_STEPS,
+    }
+}
+
+/// The exact velocity at `r` and time `t` for kinematic viscosity `nu`.
+pub fn exact_velocity(r: Vect, t: f64, nu: f64) -> Vect {
+    let (x, y) = (2.0 * PI * r.x, 2.0 * PI * r.y);
+    let decay = (-8.0 * PI * PI * nu * t).exp();
+    Vect::new(-x.cos() * y.sin(), x.sin() * y.cos()) * (VREF * decay)
+}
+
+/// The exact pressure at `r` and time `t` for density `rho`.
+pub fn exact_pressure(r: Vect, t: f64, nu: f64, rho: f64) -> f64 {
+    let decay = (-16.0 * PI * PI * nu * t).exp();
+    -0.25 * rho * VREF * VREF * ((4.0 * PI * r.x).cos() + (4.0 * PI * r.y).cos()) * decay
+}
+
+/// The decay factor of max|v|: e^{−8π²νt}.
+pub fn exact_decay(t: f64, nu: f64) -> f64 {
+    (-8.0 * PI * PI * nu * t).exp()
+}
+
+/// A reproducible uniform deviate in [−1, 1) from a particle index (SplitMix64).
+fn hash_unit(mut z: u64) -> f64 {
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+}
+
+/// The initial particles: a regular NX×NY lattice with the exact velocity (seed section 3.2.1),
+/// optionally displaced by up to `noise`·PSEP in each direction.
+pub fn initial_particles(case: &Case) -> Vec<Particle<Vect>> {
+    let p = params(case);
+    let dx = p.psep;
+    let nu = p.viscosity;
+    let mut ps = Vec::with_capacity(case.nx * case.nx);
+    for i in 0..case.nx {
+        for j in 0..case.nx {
+            let tag = ps.len() as u64 + 1;
+            let mut r = Vect::new(
+                (i as f64 + 0.5) * dx + RMIN[0],
+                (j as f64 + 0.5) * dx + RMIN[1],
+            );
+            if case.noise > 0.0 {
+                r += Vect::new(hash_unit(2 * tag), hash_unit(2 * tag + 1)) * (case.noise * dx);
+                r = Vect::new(r.x.rem_euclid(1.0), r.y.rem_euclid(1.0));
+            }
+            let v = exact_velocity(r, 0.0, nu);
+            ps.push(Particle::sph(tag, r, v, DENS, dx * dx * DENS, HFAC * dx));
+        }
+    }
+    ps
+}
+
+/// The project's hooks: the exact pressure is written into `colour` at every output.
+pub struct Hooks {
+    /// Kinematic viscosity of the run.
+    pub nu: f64,
+}
+
+impl Hooks {
+    /// The hooks of a run with parameters `params`.
+    pub fn new(params: &Params) -> Self {
+        Hooks {
+            nu: params.viscosity,
+        }
+    }
+}
+
+impl CustomSim<Vect> for Hooks {}
+
+impl CustomOutput<Vect> for Hooks {
+    fn calc_output(&mut self, data: &mut ParticleData<Vect>) {
+        let nu = self.nu;
+        data.traverse(
+            move |p: &mut Particle<Vect>, g: &Globals| {
+                p.colour = exact_pressure(p.r, g.time, nu, DENS);
+            },
+            if_sph,
+        );
+    }
+}
+
+/// max|v| over the fluid particles.
+pub fn max_speed<V: Vector>(ps: &[Particle<V>]) -> f64 {
+    ps.iter().map(|p| p.v.norm()).fold(0.0, f64::max)
+}

@@ -1,7 +1,7 @@
 //! The M6 quintic B-spline (Morris 1996), seed option `QUINTIC`.
 //!
 //! K(q) = (3 − q)⁵ − 6(2 − q)⁵ + 15(1 − q)⁵, each bracket taken only where positive, support 3h;
-//! σ_1 = 1/120, σ_2 = 7/(478π), σ_3 = 3/(359π). (The original had the 2D value only.)
+//! σ_1 = 1/120, σ_2 = 7/(478π), σ_3 = 1/(120π). (The original had the 2D value only.)
 
 use super::{KernelShape, Normalised};
 use crate::vector::Vec1;
@@ -52,5 +52,5 @@ impl Normalised<DVec2> for Quintic {
     const SIGMA: f64 = 7.0 / (478.0 * PI);
 }
 impl Normalised<DVec3> for Quintic {
-    const SIGMA: f64 = 3.0 / (359.0 * PI);
+    const SIGMA: f64 = 1.0 / (120.0 * PI);
 }

@@ -1,0 +1,267 @@
+//! `run NAME STEP OUT`: continue from the restart of output STEP of NAME and write the outputs of
+//! OUT (seed section 2 and 5), with progress and ETA.
+
+use super::{refuse_unsupported_mpi_launch, DriverError, Progress};
+use crate::decomposition::split_domain;
+use sphdem_core::diagnostics::summarise;
+use sphdem_core::hooks::{CustomOutput, CustomSim};
+use sphdem_core::prelude::{SerialHalo, Simulation};
+use sphdem_core::scheme::Scheme;
+use sphdem_core::vector::Vector;
+use sphdem_io::globals_file::GlobalsFile;
+use sphdem_io::restart::{read_restart, write_restart, Restart};
+use sphdem_io::{domain_file, naming, output, pvd, vtk};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// The arguments of `run`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct RunArgs {
+    /// Base name of the input files (as given to setup, or a previous run's OUT)
+    #[arg(value_name = "NAME")]
+    pub input: String,
+    /// Output number to start from (0 after setup; N continues from NAMERestartN_00.vtu)
+    #[arg(value_name = "STEP")]
+    pub step: u64,
+    /// Base name of the output files
+    #[arg(value_name = "OUT")]
+    pub output: String,
+    /// Run until this time instead of MAXTIME (outputs keep their spacing MAXTIME/OUTSTEP)
+    #[arg(long)]
+    pub maxtime: Option<f64>,
+    /// Replace the files of an earlier run called OUT
+    #[arg(long)]
+    pub overwrite: bool,
+    /// No progress output
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// What a finished run reports.
+#[derive(Clone, Debug)]
+pub struct RunReport {
+    /// Steps taken.
+    pub steps: u64,
+    /// Number of local particles.
+    pub particles: usize,
+    /// Wall-clock seconds spent stepping (excluding file output).
+    pub step_seconds: f64,
+    /// Final simulated time.
+    pub time: f64,
+    /// The last output number written.
+    pub last_output: u64,
+}
+
+fn available_restarts(input: &str) -> Vec<u64> {
+    let path = Path::new(input);
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let stem = naming::file_name(path);
+    let prefix = format!("{stem}Restart");
+    let mut steps: Vec<u64> = std::fs::read_dir(dir)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| {
+            let n = e.file_name().to_string_lossy().into_owned();
+            n.strip_prefix(&prefix)?
+                .strip_suffix("_00.vtu")?
+                .parse()
+                .ok()
+        })
+        .collect();
+    steps.sort_unstable();
+    steps
+}
+
+fn check_names(args: &RunArgs) -> Result<PathBuf, DriverError> {
+    let input = naming::restart_vtu(&args.input, args.step, 0);
+    if !input.exists() {
+        let have = available_restarts(&args.input);
+        let hint = if have.is_empty() {
+            format!("no restart files of {:?} exist; run ./setup {} first", args.input, args.input)
+        } else {
+            format!(
+                "restarts exist for steps {}",
+                have.iter().map(u64::to_string).collect::<Vec<_>>().join(", ")
+            )
+        };
+        return Err(DriverError::Usage(format!(
+            "{} not found: no restart at step {} ({hint})",
+            input.display(),
+            args.step
+        )));
+    }
+    if args.output == args.input || args.output == format!("{}Restart", args.input) {
+        return Err(DriverError::Usage(format!(
+            "OUT {:?} would overwrite the input files of {:?}; choose another OUT",
+            args.output, args.input
+        )));
+    }
+    let globals = naming::globals(&args.output, 0);
+    if globals.exists() && !args.overwrite {
+        return Err(DriverError::Usage(format!(
+            "{} exists: OUT {:?} already holds a run; choose another OUT or pass --overwrite",
+            globals.display(),
+            args.output
+        )));
+    }
+    if let Some(dir) = Path::new(&args.output)
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+    {
+        if !dir.is_dir() {
+            return Err(DriverError::Usage(format!(
+                "output directory {} does not exist; create it first",
+                dir.display()
+            )));
+        }
+    }
+    Ok(input)
+}
+
+/// The files of one output.
+struct Writer {
+    base: String,
+    globals: GlobalsFile,
+    series: Vec<(f64, String)>,
+}
+
+impl Writer {
+    fn output<S: Scheme>(
+        &mut self,
+        sim: &mut Simulation<S>,
+        hooks: &(impl CustomSim<S::V> + CustomOutput<S::V>),
+        restart: bool,
+    ) -> Result<(), DriverError> {
+        let t0 = Instant::now();
+        let g = sim.globals().clone();
+        let k = g.out_step;
+        let ps = sim.data.locals();
+        let vtu = output::write_output(
+            &naming::output_vtu(&self.base, k, 0),
+            ps,
+            g.time,
+            |r| hooks.r_filter(r),
+            |v, r| hooks.v_filter(v, r),
+        )?;
+        let pvtu = naming::output_pvtu(&self.base, k);
+        vtk::write_pvtu(
+            &pvtu,
+            &vtu,
+            &[naming::file_name(&naming::output_vtu(&self.base, k, 0))],
+        )?;
+        self.series.push((g.time, naming::file_name(&pvtu)));
+        pvd::write_pvd(&naming::pvd(&self.base), &self.series)?;
+        if restart {
+            write_restart(
+                &naming::restart_vtu(&self.base, k, 0),
+                &Restart {
+                    particles: ps.to_vec(),
+                    params: sim.params.clone(),
+                    globals: g.clone(),
+                },
+            )?;
+        }
+        sim.data.globals.timers.io += t0.elapsed().as_secs_f64();
+        let g = sim.globals().clone();
+        self.globals.append(&g, &summarise(&sim.data))?;
+        Ok(())
+    }
+}
+
+/// Run the simulation of scheme `S` as `run` does, with the project's hooks made by
+/// `make_hooks` from the run's parameters.
+pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
+    args: &RunArgs,
+    make_hooks: impl FnOnce(&sphdem_core::params::Params) -> H,
+) -> Result<RunReport, DriverError> {
+    refuse_unsupported_mpi_launch()?;
+    let input = check_names(args)?;
+    let restart = read_restart::<S::V>(&input)?;
+    let mut params = restart.params.clone();
+    let interval = params.output_interval();
+    if let Some(t) = args.maxtime {
+        if !(t.is_finite() && t > restart.globals.time) {
+            return Err(DriverError::Usage(format!(
+                "--maxtime {t} must be later than the restart time {}",
+                restart.globals.time
+            )));
+        }
+        params.outstep = (t / interval).round().max(1.0) as u64;
+        params.maxtime = params.outstep as f64 * interval;
+    }
+    let mut globals = restart.globals.clone();
+    globals.out_step = args.step;
+    if let Some(t) = S::TIME_OVERIDE {
+        globals.time = t;
+    }
+    if let Some(n) = S::NSTEP_OVERIDE {
+        globals.step = n;
+    }
+    let halo = SerialHalo::new(params.boundaries::<S::V>());
+    let mut sim = Simulation::<S>::new(restart.particles, params.clone(), globals, Box::new(halo))?;
+    let hooks = &mut make_hooks(&params);
+
+    let nd = S::V::NDIM;
+    let sub = &split_domain(
+        &params.rmin[..nd],
+        &params.rmax[..nd],
+        &params.periodic[..nd],
+        &params.ghost[..2 * nd],
+        &vec![1; nd],
+    )[0];
+    domain_file::write_domain(
+        &naming::domain(&args.output, 0),
+        0,
+        &sub.lower,
+        &sub.upper,
+        &sub.neighbours,
+    )?;
+    let mut writer = Writer {
+        base: args.output.clone(),
+        globals: GlobalsFile::create(&naming::globals(&args.output, 0)),
+        series: Vec::new(),
+    };
+    hooks.calc_output(&mut sim.data);
+    writer.output(&mut sim, hooks, false)?;
+
+    let step0 = sim.globals().step;
+    let mut progress = Progress::new(sim.globals().time, params.maxtime, step0, args.quiet);
+    let every = params.restart_every_n_steps.max(1);
+    while sim.globals().out_step < params.outstep {
+        sim.step(hooks)?;
+        let g = sim.globals();
+        let next = (g.out_step + 1) as f64 * interval;
+        if g.time >= next * (1.0 - 1e-12) {
+            sim.data.globals.out_step += 1;
+            hooks.calc_output(&mut sim.data);
+            let k = sim.globals().out_step;
+            writer.output(&mut sim, hooks, k % every == 0 || k == params.outstep)?;
+        }
+        progress.update(sim.globals().time, sim.globals().step);
+    }
+    progress.finish();
+    let g = sim.globals();
+    let report = RunReport {
+        steps: g.step - step0,
+        particles: sim.data.locals().len(),
+        step_seconds: g.timers.step,
+        time: g.time,
+        last_output: g.out_step,
+    };
+    if !args.quiet {
+        eprintln!(
+            "run: {} steps of {} particles in {:.2} s ({:.3e} particle-steps/s); last output {} at t = {:.6}",
+            report.steps,
+            report.particles,
+            report.step_seconds,
+            report.steps as f64 * report.particles as f64 / report.step_seconds.max(1e-12),
+            report.last_output,
+            report.time
+        );
+    }
+    Ok(report)
+}
