@@ -22,6 +22,7 @@ use crate::scheme::Scheme;
 use crate::sph::continuity::dddt_term;
 use crate::sph::eos::tait_pressure;
 use crate::sph::pressure::pressure_term;
+use crate::sph::shifting::ShiftSums;
 use crate::sph::viscosity::{ViscConsts, Viscosity};
 use crate::sph::Pair;
 use crate::timestep;
@@ -49,6 +50,7 @@ pub struct Simulation<S: Scheme> {
     inv_w_psep: f64,
     forces: Vec<ForceSum<S::V>>,
     dddt: Vec<f64>,
+    shifts: Vec<ShiftSums<S::V>>,
     _scheme: PhantomData<S>,
 }
 
@@ -100,6 +102,7 @@ impl<S: Scheme> Simulation<S> {
             inv_w_psep,
             forces: Vec::new(),
             dddt: Vec::new(),
+            shifts: Vec::new(),
             _scheme: PhantomData,
         };
         sim.data.rebuild()?;
@@ -197,6 +200,9 @@ impl<S: Scheme> Simulation<S> {
                 p.dens += p.dddt * half;
             }
         });
+        if S::PARTICLE_SHIFTING {
+            self.shift();
+        }
         self.data.globals.step += 1;
         self.data.globals.timers.continuity += t0.elapsed().as_secs_f64();
         Ok(())
@@ -266,6 +272,39 @@ impl<S: Scheme> Simulation<S> {
             .reduce(|| f64::INFINITY, f64::min);
         self.forces = forces;
         dt
+    }
+
+    /// Particle shifting at the end state (see [`crate::sph::shifting`]); the neighbour structure
+    /// of the end rebuild is reused, and the next rebuild accounts for the moved particles.
+    fn shift(&mut self) {
+        let coeff = self.params.shifting;
+        let max_len = 0.2 * self.params.psep;
+        let mut shifts = std::mem::take(&mut self.shifts);
+        self.data.gather(&mut shifts, |_, a, neighbours| {
+            let mut sums = ShiftSums::default();
+            if a.iam == Kind::Sph {
+                for n in neighbours.filter(|n| if_sph_or_sph_boundary(n.p)) {
+                    let b = n.p;
+                    let pr = pair::<S::Kernel, S::V>(a, b, n.dr, n.r);
+                    sums.add(&pr, b.mass / b.dens, a.v - b.v, a.dens - b.dens);
+                }
+            }
+            sums
+        });
+        self.data
+            .locals_mut()
+            .par_iter_mut()
+            .zip(shifts.par_iter())
+            .for_each(|(p, s)| {
+                if p.iam == Kind::Sph {
+                    let dr = s.displacement(coeff, p.h, max_len);
+                    p.v += s.velocity_change(dr);
+                    p.vhat = p.v;
+                    p.dens += dr.dot(s.grad_dens);
+                    p.r += dr;
+                }
+            });
+        self.shifts = shifts;
     }
 
     /// dρ/dt of every fluid and SPH-boundary particle from the continuity equation.

@@ -41,6 +41,9 @@ pub struct Params {
     pub psep: f64,
     /// CFL factor of the timestep (0.6 in the original).
     pub cfl: f64,
+    /// SHIFTING: the coefficient D of particle shifting, δr = −D h² ∇C (used with
+    /// `PARTICLE_SHIFTING`; 0.5 is stable and accurate).
+    pub shifting: f64,
     /// MAXTIME: time at which the run ends.
     pub maxtime: f64,
     /// DAMPTIME: velocities are damped by 0.98 per step while t < DAMPTIME.
@@ -94,6 +97,12 @@ impl Params {
                 self.viscosity
             )));
         }
+        if !(self.shifting.is_finite() && (0.0..=0.7).contains(&self.shifting)) {
+            return Err(SimError::Config(format!(
+                "SHIFTING = {} must lie in [0, 0.7]; larger values make the shift unstable",
+                self.shifting
+            )));
+        }
         if self.outstep == 0 {
             return Err(SimError::Config("OUTSTEP must be at least 1".into()));
         }
@@ -127,6 +136,7 @@ impl Params {
             ("HFAC", vec![self.hfac]),
             ("PSEP", vec![self.psep]),
             ("CFL", vec![self.cfl]),
+            ("SHIFTING", vec![self.shifting]),
             ("MAXTIME", vec![self.maxtime]),
             ("DAMPTIME", vec![self.damptime]),
             ("OUTSTEP", vec![self.outstep as f64]),
@@ -172,6 +182,7 @@ impl Params {
             hfac: one("HFAC")?,
             psep: one("PSEP")?,
             cfl: one("CFL")?,
+            shifting: one("SHIFTING")?,
             maxtime: one("MAXTIME")?,
             damptime: one("DAMPTIME")?,
             outstep: one("OUTSTEP")? as u64,

@@ -18,6 +18,9 @@ pub trait Scheme: Send + Sync + 'static {
     type Viscosity: Viscosity<Self::V>;
     /// Monaghan's anti-clumping term in the pressure force (off with `NO_ANTICLUMPING`).
     const ANTICLUMPING: bool;
+    /// Fickian particle shifting after each step (`PARTICLE_SHIFTING`, strength `SHIFTING`
+    /// of [`crate::params::Params`]); see [`crate::sph::shifting`].
+    const PARTICLE_SHIFTING: bool = false;
     /// TIME_OVERIDE / START_TIME: the time a run starts from, instead of the restart's.
     const TIME_OVERIDE: Option<f64> = None;
     /// NSTEP_OVERIDE / START_NSTEP: the step number a run starts from, instead of the restart's.

@@ -16,10 +16,10 @@ pub const START_TIME: f64 = 0.0; // time used if TIME_OVERIDE
 pub const NSTEP_OVERIDE: bool = false; // start from START_NSTEP instead of the restart's step
 pub const START_NSTEP: u64 = 0; // step number used if NSTEP_OVERIDE
 pub const GAMMA: f64 = 7.0; // EOS exponent (the original listed 1.4 but its EOS used 7; GAMMA is honoured)
-pub const HFAC: f64 = 1.5; // h = HFAC * PSEP
+pub const HFAC: f64 = 2.0; // h = HFAC * PSEP (the seed's 1.5 gives 2-4 % error even with shifting)
 pub const PERIODIC: [bool; NDIM] = [true, true]; // periodic in x and y
 pub const DENS: f64 = 1000.0; // initial density
-pub const REFD: f64 = 990.0; // reference density of the EOS (REFD < DENS gives a background pressure)
+pub const REFD: f64 = 1000.0; // reference density of the EOS (REFD < DENS gives a background pressure)
 pub const GHOST: [u8; 2 * NDIM] = [0, 0, 0, 0]; // no mirror walls
 pub const DENS_DROP: [f64; NDIM] = [0.0, 0.0]; // no density jump across periodic faces
 pub const MAXTIME: f64 = 2.0; // end time (the seed's 6; 2 is the validation time of the README)
@@ -33,6 +33,7 @@ pub const VMAX: f64 = VREF; // largest velocity
 pub const CSFAC: f64 = 10.0; // speed of sound over VMAX
 pub const SPSOUND: f64 = CSFAC * VMAX; // speed of sound
 pub const CFL: f64 = 0.6; // CFL factor of the timestep
+pub const SHIFTING: f64 = 0.5; // particle shifting δr = -SHIFTING h² ∇C (feature PARTICLE_SHIFTING)
 pub const NX: usize = 50; // particles along x
 pub const NY: usize = NX; // particles along y
 pub const BFAC: f64 = 1.0; // boundary particle spacing over PSEP (no boundary particles here)

@@ -47,6 +47,7 @@ impl Scheme for TaylorGreen {
     #[cfg(all(feature = "VISC_MORRIS", not(feature = "VISC_MONAGHAN")))]
     type Viscosity = sphdem_core::sph::viscosity::Morris;
     const ANTICLUMPING: bool = cfg!(not(feature = "NO_ANTICLUMPING"));
+    const PARTICLE_SHIFTING: bool = cfg!(feature = "PARTICLE_SHIFTING");
     const TIME_OVERIDE: Option<f64> = if TIME_OVERIDE { Some(START_TIME) } else { None };
     const NSTEP_OVERIDE: Option<u64> = if NSTEP_OVERIDE { Some(START_NSTEP) } else { None };
 }
@@ -106,6 +107,7 @@ pub fn params(case: &Case) -> Params {
         hfac: HFAC,
         psep: psep(case.nx),
         cfl: case.cfl,
+        shifting: SHIFTING,
         maxtime: case.maxtime,
         damptime: DAMPTIME,
         outstep: case.outstep,

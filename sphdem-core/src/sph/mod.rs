@@ -4,6 +4,7 @@
 pub mod continuity;
 pub mod eos;
 pub mod pressure;
+pub mod shifting;
 pub mod viscosity;
 
 use crate::vector::Vector;

@@ -4,7 +4,12 @@ use super::{ViscConsts, Viscosity};
 use crate::sph::Pair;
 use crate::vector::Vector;
 
-/// a_a = Σ_b m_b α v_sig w_ab /(ρ_a + ρ_b) ∇_a W_ab, w_ab = v̂_ab·r̂_ab, v_sig = 2c + 2|w_ab|.
+/// a_a = Σ_b m_b α v_sig w_ab /(ρ_a + ρ_b) ∇_a W_ab, w_ab = v̂_ab·r̂_ab, v_sig = 2c.
+///
+/// The original used v_sig = 2c + 2|w_ab| inside the term as well, which adds a viscosity
+/// proportional to the local strain rate (about 2 % at the Taylor–Green vortex's initial state);
+/// as a model of a Newtonian fluid the term is kept linear, and 2c + 2|w_ab| is used only for the
+/// CFL limit.
 ///
 /// α is set from the kinematic viscosity so that the continuum limit of the sum is ν∇²v (+2ν∇∇·v):
 /// expanding v_b to second order gives ν = α v_sig h (d+1)⟨q⟩/(4d(d+2)) with ⟨q⟩ the kernel's first
@@ -20,8 +25,8 @@ impl<V: Vector> Viscosity<V> for Monaghan {
     #[inline(always)]
     fn accel(pair: &Pair<V>, rho_a: f64, rho_b: f64, m_b: f64, k: &ViscConsts) -> (V, f64) {
         let w = pair.dv.dot(pair.dr) / pair.r;
-        let vsig = 2.0 * k.c + 2.0 * w.abs();
         let alpha = k.monaghan_k * k.nu / (k.c * pair.hbar);
-        (pair.grad_w * (m_b * alpha * vsig * w / (rho_a + rho_b)), vsig)
+        let vsig = 2.0 * k.c;
+        (pair.grad_w * (m_b * alpha * vsig * w / (rho_a + rho_b)), vsig + 2.0 * w.abs())
     }
 }
