@@ -6,7 +6,7 @@
 use crate::error::SimError;
 use crate::globals::Globals;
 use crate::halo::Halo;
-use crate::neighbours::{CellGrid, Neighbours};
+use crate::neighbours::{CellGrid, Located, Neighbours, VerletLists};
 use crate::particle::Particle;
 use crate::vector::Vector;
 use rayon::prelude::*;
@@ -16,6 +16,9 @@ pub struct ParticleData<V: Vector> {
     particles: Vec<Particle<V>>,
     n_local: usize,
     grid: CellGrid<V>,
+    lists: VerletLists,
+    r_build: Vec<V>,
+    skin: f64,
     scratch: Vec<Particle<V>>,
     support: f64,
     halo: Box<dyn Halo<V>>,
@@ -36,6 +39,9 @@ impl<V: Vector> ParticleData<V> {
             particles,
             n_local,
             grid: CellGrid::default(),
+            lists: VerletLists::default(),
+            r_build: Vec::new(),
+            skin: 0.0,
             scratch: Vec::new(),
             support,
             halo,
@@ -64,11 +70,12 @@ impl<V: Vector> ParticleData<V> {
         self.halo.as_ref()
     }
 
-    /// The neighbours of local particle `i` (valid since the last rebuild).
+    /// The neighbours of local particle `i`: every particle (ghosts included) within the kernel
+    /// support, `SUPPORT`·max(h_a, h_b).
     #[inline(always)]
     pub fn neighbours(&self, i: usize) -> Neighbours<'_, Particle<V>, V> {
         let p = &self.particles[i];
-        Neighbours::new(&self.grid, &self.particles, i, p.r, p.h, self.support)
+        Neighbours::new(self.lists.of(i), &self.particles, p.r, p.h, self.support)
     }
 
     /// Replace the local particles (e.g. to insert or delete some in a hook); takes effect at once
@@ -187,7 +194,7 @@ impl<V: Vector> ParticleData<V> {
         self.particles.par_iter_mut().for_each(f);
     }
 
-    /// Refresh every ghost from its owner.
+    /// Refresh every ghost from its owner (positions included).
     pub fn sync_ghosts(&mut self) {
         self.halo.sync_ghosts(&mut self.particles);
     }
@@ -212,9 +219,30 @@ impl<V: Vector> ParticleData<V> {
         }
     }
 
+    /// Bring the neighbour structure up to date with the particles' positions: if no particle
+    /// has moved more than half the Verlet skin since the last [`ParticleData::rebuild`], only the
+    /// ghosts are refreshed from their owners; otherwise everything is rebuilt.
+    pub fn refresh(&mut self) -> Result<(), SimError> {
+        self.check_finite()?;
+        let moved = self.particles[..self.n_local]
+            .par_iter()
+            .zip(self.r_build.par_iter())
+            .map(|(p, r0)| (p.r - *r0).norm2())
+            .reduce(|| 0.0, f64::max)
+            .sqrt();
+        let moved = -self.halo.min_all(-moved);
+        if self.r_build.len() == self.n_local && 2.0 * moved < self.skin {
+            self.halo.sync_ghosts(&mut self.particles);
+            Ok(())
+        } else {
+            self.rebuild()
+        }
+    }
+
     /// Rebuild the neighbour structure: migrate particles through the halo, sort the local
-    /// particles by cell (so pair loops touch memory in order), make ghosts within the kernel
-    /// support of the faces, and fill the cell grid with locals and ghosts.
+    /// particles by cell and, within a cell, by tag (so pair loops touch memory in order and the
+    /// order depends on the positions only), make ghosts within the kernel support plus a skin of
+    /// the faces, and build the Verlet lists with radius support·h_max·1.2.
     pub fn rebuild(&mut self) -> Result<(), SimError> {
         self.check_finite()?;
         let (step, time) = (self.globals.step, self.globals.time);
@@ -227,14 +255,16 @@ impl<V: Vector> ParticleData<V> {
             .map(|p| p.h)
             .fold(f64::MIN_POSITIVE, f64::max);
         let hmax = -self.halo.min_all(-hmax_local);
-        let reach = self.support * hmax;
+        self.skin = 0.2 * self.support * hmax;
+        let reach = self.support * hmax + self.skin;
         let (lower, upper) = self.halo.sub_domain();
         let pad = V::from_slice(&[reach; 3]);
         self.grid.reshape(lower - pad, upper + pad, reach);
 
-        // sort the locals by cell
+        // sort the locals by cell, then by tag
         let ps = &self.particles;
         self.grid.fill(ps.len(), |i| (ps[i].r, ps[i].h));
+        self.grid.sort_within_cells(|i| ps[i as usize].tag);
         self.scratch.clear();
         self.scratch
             .extend(self.grid.entries().iter().map(|e| self.particles[e.index as usize]));
@@ -243,6 +273,20 @@ impl<V: Vector> ParticleData<V> {
         self.halo.make_ghosts(&mut self.particles, reach);
         let ps = &self.particles;
         self.grid.fill(ps.len(), |i| (ps[i].r, ps[i].h));
+        self.lists.build(&self.grid, self.n_local, |i| ps[i].r, reach);
+        self.r_build.clear();
+        self.r_build.extend(ps[..self.n_local].iter().map(|p| p.r));
         Ok(())
+    }
+}
+
+impl<V: Vector> Located<V> for Particle<V> {
+    #[inline(always)]
+    fn position(&self) -> V {
+        self.r
+    }
+    #[inline(always)]
+    fn smoothing_length(&self) -> f64 {
+        self.h
     }
 }

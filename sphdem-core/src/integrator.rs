@@ -15,7 +15,7 @@ use crate::data::ParticleData;
 use crate::error::SimError;
 use crate::globals::Globals;
 use crate::halo::Halo;
-use crate::kernel::{KernelShape, Normalised};
+use crate::kernel::{KernelShape, Normalised, ScaledKernel};
 use crate::params::Params;
 use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
 use crate::scheme::Scheme;
@@ -37,7 +37,10 @@ use std::time::Instant;
 struct ForceSum<V: Vector> {
     fp: V,
     fv: V,
-    dt: f64,
+    /// Largest signal velocity over the pairs.
+    vsig: f64,
+    /// Smallest h̄ over the pairs.
+    hbar: f64,
 }
 
 /// A simulation: particles, parameters and the compile-time scheme `S`.
@@ -49,23 +52,23 @@ pub struct Simulation<S: Scheme> {
     visc: ViscConsts,
     inv_w_psep: f64,
     forces: Vec<ForceSum<S::V>>,
-    dddt: Vec<f64>,
-    shifts: Vec<ShiftSums<S::V>>,
+    end_sums: Vec<(f64, ShiftSums<S::V>)>,
     _scheme: PhantomData<S>,
 }
 
-/// The symmetrised pair quantities of (a, b) for kernel `K`.
+/// The symmetrised pair quantities of (a, b) for kernel `K`, with a's kernel factors `ka`.
 #[inline(always)]
 fn pair<K: Normalised<V>, V: Vector>(
     a: &Particle<V>,
+    ka: &ScaledKernel,
     b: &Particle<V>,
     dr: V,
     r: f64,
 ) -> Pair<V> {
     let f = if a.h == b.h {
-        K::f(r, a.h)
+        ka.f::<K>(r)
     } else {
-        0.5 * (K::f(r, a.h) + K::f(r, b.h))
+        0.5 * (ka.f::<K>(r) + K::f(r, b.h))
     };
     Pair {
         dr,
@@ -101,8 +104,7 @@ impl<S: Scheme> Simulation<S> {
             visc,
             inv_w_psep,
             forces: Vec::new(),
-            dddt: Vec::new(),
-            shifts: Vec::new(),
+            end_sums: Vec::new(),
             _scheme: PhantomData,
         };
         sim.data.rebuild()?;
@@ -183,7 +185,8 @@ impl<S: Scheme> Simulation<S> {
         Ok(())
     }
 
-    /// Second half drift, rebuild, continuity, density update.
+    /// Second half drift, rebuild, continuity (and the shifting sums, from the same neighbours),
+    /// density update, shift.
     fn end(&mut self) -> Result<(), SimError> {
         let half = 0.5 * self.data.globals.dt;
         self.data.locals_mut().par_iter_mut().for_each(|p| {
@@ -195,14 +198,25 @@ impl<S: Scheme> Simulation<S> {
         self.timed_rebuild()?;
         let t0 = Instant::now();
         self.compute_dddt();
-        self.data.locals_mut().par_iter_mut().for_each(|p| {
-            if if_sph_or_sph_boundary(p) {
-                p.dens += p.dddt * half;
-            }
-        });
-        if S::PARTICLE_SHIFTING {
-            self.shift();
-        }
+        let coeff = self.params.shifting;
+        let max_len = 0.2 * self.params.psep;
+        self.data
+            .locals_mut()
+            .par_iter_mut()
+            .zip(self.end_sums.par_iter())
+            .for_each(|(p, (dddt, s))| {
+                p.dddt = *dddt;
+                if if_sph_or_sph_boundary(p) {
+                    p.dens += p.dddt * half;
+                }
+                if S::PARTICLE_SHIFTING && p.iam == Kind::Sph {
+                    let dr = s.displacement(coeff, p.h, max_len);
+                    p.v += s.velocity_change(dr);
+                    p.vhat = p.v;
+                    p.dens += dr.dot(s.grad_dens);
+                    p.r += dr;
+                }
+            });
         self.data.globals.step += 1;
         self.data.globals.timers.continuity += t0.elapsed().as_secs_f64();
         Ok(())
@@ -210,7 +224,7 @@ impl<S: Scheme> Simulation<S> {
 
     fn timed_rebuild(&mut self) -> Result<(), SimError> {
         let t0 = Instant::now();
-        self.data.rebuild()?;
+        self.data.refresh()?;
         self.data.globals.timers.rebuild += t0.elapsed().as_secs_f64();
         Ok(())
     }
@@ -230,22 +244,19 @@ impl<S: Scheme> Simulation<S> {
         let mut forces = std::mem::take(&mut self.forces);
         self.data.gather(&mut forces, |_, a, neighbours| {
             let mut sum = ForceSum {
-                dt: timestep::viscous(
-                    <S::Viscosity as Viscosity<S::V>>::DIFFUSION_FACTOR,
-                    a.h,
-                    visc.nu,
-                ),
+                hbar: a.h,
                 ..Default::default()
             };
             if a.iam != Kind::Sph {
                 return sum;
             }
+            let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h);
             for n in neighbours {
                 let b = n.p;
                 if !if_sph_or_sph_boundary(b) {
                     continue;
                 }
-                let pr = pair::<S::Kernel, S::V>(a, b, n.dr, n.r);
+                let pr = pair::<S::Kernel, S::V>(a, &ka, b, n.dr, n.r);
                 let anticlumping = if S::ANTICLUMPING {
                     Some(<S::Kernel as KernelShape>::k(n.r / pr.hbar) * inv_w_psep)
                 } else {
@@ -254,7 +265,8 @@ impl<S: Scheme> Simulation<S> {
                 sum.fp += pressure_term(&pr, b.mass, a.pdr2, b.pdr2, anticlumping);
                 let (fv, vsig) = S::Viscosity::accel(&pr, a.dens, b.dens, b.mass, &visc);
                 sum.fv += fv;
-                sum.dt = sum.dt.min(timestep::cfl(cfl, pr.hbar, vsig));
+                sum.vsig = sum.vsig.max(vsig);
+                sum.hbar = sum.hbar.min(pr.hbar);
             }
             sum
         });
@@ -267,63 +279,41 @@ impl<S: Scheme> Simulation<S> {
                 p.fp = s.fp;
                 p.fv = s.fv;
                 p.f += s.fp + s.fv;
-                s.dt.min(timestep::acceleration(p.h, p.f.norm()))
+                let viscous = timestep::viscous(
+                    <S::Viscosity as Viscosity<S::V>>::DIFFUSION_FACTOR,
+                    p.h,
+                    visc.nu,
+                );
+                timestep::cfl(cfl, s.hbar, s.vsig)
+                    .min(viscous)
+                    .min(timestep::acceleration(p.h, p.f.norm()))
             })
             .reduce(|| f64::INFINITY, f64::min);
         self.forces = forces;
         dt
     }
 
-    /// Particle shifting at the end state (see [`crate::sph::shifting`]); the neighbour structure
-    /// of the end rebuild is reused, and the next rebuild accounts for the moved particles.
-    fn shift(&mut self) {
-        let coeff = self.params.shifting;
-        let max_len = 0.2 * self.params.psep;
-        let mut shifts = std::mem::take(&mut self.shifts);
-        self.data.gather(&mut shifts, |_, a, neighbours| {
-            let mut sums = ShiftSums::default();
-            if a.iam == Kind::Sph {
-                for n in neighbours.filter(|n| if_sph_or_sph_boundary(n.p)) {
-                    let b = n.p;
-                    let pr = pair::<S::Kernel, S::V>(a, b, n.dr, n.r);
-                    sums.add(&pr, b.mass / b.dens, a.v - b.v, a.dens - b.dens);
-                }
-            }
-            sums
-        });
-        self.data
-            .locals_mut()
-            .par_iter_mut()
-            .zip(shifts.par_iter())
-            .for_each(|(p, s)| {
-                if p.iam == Kind::Sph {
-                    let dr = s.displacement(coeff, p.h, max_len);
-                    p.v += s.velocity_change(dr);
-                    p.vhat = p.v;
-                    p.dens += dr.dot(s.grad_dens);
-                    p.r += dr;
-                }
-            });
-        self.shifts = shifts;
-    }
-
-    /// dρ/dt of every fluid and SPH-boundary particle from the continuity equation.
+    /// dρ/dt of every fluid and SPH-boundary particle from the continuity equation, and (with
+    /// `PARTICLE_SHIFTING`) the shifting sums, in one pass over the neighbours.
     fn compute_dddt(&mut self) {
-        let mut dddt = std::mem::take(&mut self.dddt);
-        self.data.gather(&mut dddt, |_, a, neighbours| {
+        let mut sums = std::mem::take(&mut self.end_sums);
+        self.data.gather(&mut sums, |_, a, neighbours| {
+            let mut dddt = 0.0;
+            let mut shift = ShiftSums::default();
             if !if_sph_or_sph_boundary(a) {
-                return 0.0;
+                return (dddt, shift);
             }
-            neighbours
-                .filter(|n| if_sph_or_sph_boundary(n.p))
-                .map(|n| dddt_term(&pair::<S::Kernel, S::V>(a, n.p, n.dr, n.r), n.p.mass))
-                .sum()
+            let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h);
+            for n in neighbours.filter(|n| if_sph_or_sph_boundary(n.p)) {
+                let b = n.p;
+                let pr = pair::<S::Kernel, S::V>(a, &ka, b, n.dr, n.r);
+                dddt += dddt_term(&pr, b.mass);
+                if S::PARTICLE_SHIFTING {
+                    shift.add(&pr, b.mass / b.dens, a.v - b.v, a.dens - b.dens);
+                }
+            }
+            (dddt, shift)
         });
-        self.data
-            .locals_mut()
-            .par_iter_mut()
-            .zip(dddt.par_iter())
-            .for_each(|(p, d)| p.dddt = *d);
-        self.dddt = dddt;
+        self.end_sums = sums;
     }
 }

@@ -1,10 +1,12 @@
 //! Cell-grid neighbour search (original-behaviour.md section 3, "Cell grid"), generic over NDIM.
 //!
-//! Space is cut into cubic cells of side ≥ `SUPPORT`·max h. Every particle (local or ghost) gets an
+//! Space is cut into cubic cells of side ≥ the list radius. Every particle (local or ghost) gets an
 //! [`Entry`] (position, h, index) in one array sorted by cell with a counting sort, so the
 //! candidates of a particle are the 3^d surrounding cells and, because cells are numbered with x
 //! fastest, the three cells of each x-row are one contiguous slice: 1 slice in 1D, 3 in 2D, 9 in 3D.
-//! The grid knows nothing of SPH: it only answers "which entries lie within a radius".
+//! From the grid, [`VerletLists`] keep for each particle the others within the kernel support plus
+//! a skin, so the lists stay valid while no particle has moved more than half the skin and the
+//! pair loops visit only ~1.5× the true neighbours. The grid knows nothing of SPH.
 
 use crate::vector::Vector;
 
@@ -124,6 +126,17 @@ impl<V: Vector> CellGrid<V> {
         &self.entries
     }
 
+    /// Order the entries within each cell by `key(index)`, so the cell order no longer depends on
+    /// the order the points were given in.
+    pub fn sort_within_cells(&mut self, key: impl Fn(u32) -> u64) {
+        for c in 0..self.num_cells() {
+            let (a, b) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
+            if b - a > 1 {
+                self.entries[a..b].sort_unstable_by_key(|e| key(e.index));
+            }
+        }
+    }
+
     /// The (at most 9) contiguous slices of `entries` covering the 3^d cells around `r`.
     #[inline(always)]
     pub fn rows(&self, r: V) -> RowRanges {
@@ -176,75 +189,94 @@ pub struct Neighbour<'a, P, V: Vector> {
     pub r: f64,
 }
 
-/// Iterator over the neighbours of one particle: every other particle b with
+/// Something with a position and a smoothing length (what the neighbour test needs).
+pub trait Located<V: Vector> {
+    /// Position.
+    fn position(&self) -> V;
+    /// Smoothing length.
+    fn smoothing_length(&self) -> f64;
+}
+
+/// Verlet lists in compressed-row form: the candidates of particle i are
+/// `list[start[i]..start[i + 1]]`, every particle within the list radius when it was built.
+#[derive(Clone, Debug, Default)]
+pub struct VerletLists {
+    start: Vec<u32>,
+    list: Vec<u32>,
+}
+
+impl VerletLists {
+    /// Build the lists of the first `n` points from the filled `grid`: all entries within
+    /// `radius` of point i (itself excluded). Candidates keep the grid's cell order.
+    pub fn build<V: Vector>(&mut self, grid: &CellGrid<V>, n: usize, point: impl Fn(usize) -> V, radius: f64) {
+        let r2max = radius * radius;
+        self.start.clear();
+        self.list.clear();
+        self.start.push(0);
+        for i in 0..n {
+            let r = point(i);
+            let rows = grid.rows(r);
+            for &(a, b) in &rows.ranges[..rows.len] {
+                for e in &grid.entries[a as usize..b as usize] {
+                    if e.index as usize != i && (r - e.r).norm2() < r2max {
+                        self.list.push(e.index);
+                    }
+                }
+            }
+            self.start.push(self.list.len() as u32);
+        }
+    }
+
+    /// The candidates of particle i.
+    #[inline(always)]
+    pub fn of(&self, i: usize) -> &[u32] {
+        &self.list[self.start[i] as usize..self.start[i + 1] as usize]
+    }
+}
+
+/// Iterator over the neighbours of one particle: every candidate b with
 /// |r_ab| < `support`·max(h_a, h_b) (the original's neighbour test, section 2.1).
 pub struct Neighbours<'a, P, V: Vector> {
-    entries: &'a [Entry<V>],
+    candidates: std::slice::Iter<'a, u32>,
     particles: &'a [P],
-    rows: RowRanges,
-    row: usize,
-    pos: u32,
-    end: u32,
     r: V,
     h: f64,
-    me: u32,
     support: f64,
 }
 
-impl<'a, P, V: Vector> Neighbours<'a, P, V> {
-    /// The neighbours of the particle `me` at `r` with smoothing length `h`.
+impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
+    /// The neighbours of a particle at `r` with smoothing length `h` among `candidates`.
     #[inline(always)]
-    pub fn new(
-        grid: &'a CellGrid<V>,
-        particles: &'a [P],
-        me: usize,
-        r: V,
-        h: f64,
-        support: f64,
-    ) -> Self {
-        let rows = grid.rows(r);
-        let (pos, end) = rows.ranges[0];
+    pub fn new(candidates: &'a [u32], particles: &'a [P], r: V, h: f64, support: f64) -> Self {
         Neighbours {
-            entries: &grid.entries,
+            candidates: candidates.iter(),
             particles,
-            rows,
-            row: 0,
-            pos,
-            end,
             r,
             h,
-            me: me as u32,
             support,
         }
     }
 }
 
-impl<'a, P, V: Vector> Iterator for Neighbours<'a, P, V> {
+impl<'a, P: Located<V>, V: Vector> Iterator for Neighbours<'a, P, V> {
     type Item = Neighbour<'a, P, V>;
     #[inline(always)]
     fn next(&mut self) -> Option<Self::Item> {
-        loop {
-            while self.pos < self.end {
-                let e = &self.entries[self.pos as usize];
-                self.pos += 1;
-                let dr = self.r - e.r;
-                let r2 = dr.norm2();
-                let reach = self.support * self.h.max(e.h);
-                if r2 < reach * reach && e.index != self.me {
-                    let index = e.index as usize;
-                    return Some(Neighbour {
-                        p: &self.particles[index],
-                        index,
-                        dr,
-                        r: r2.sqrt(),
-                    });
-                }
+        for &j in self.candidates.by_ref() {
+            let index = j as usize;
+            let p = &self.particles[index];
+            let dr = self.r - p.position();
+            let r2 = dr.norm2();
+            let reach = self.support * self.h.max(p.smoothing_length());
+            if r2 < reach * reach {
+                return Some(Neighbour {
+                    p,
+                    index,
+                    dr,
+                    r: r2.sqrt(),
+                });
             }
-            self.row += 1;
-            if self.row >= self.rows.len {
-                return None;
-            }
-            (self.pos, self.end) = self.rows.ranges[self.row];
         }
+        None
     }
 }

@@ -44,19 +44,29 @@ impl Kind {
 /// One particle. Accelerations are stored per unit mass: `f` is the total, and `fp` (pressure),
 /// `fv` (viscous), `fb` (boundary) and `ff` (body / user) are its parts.
 #[derive(Copy, Clone, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct Particle<V: Vector> {
-    /// Unique identifier, conserved through migration and restarts.
-    pub tag: u64,
-    /// The particle's kind.
-    pub iam: Kind,
+    // The fields a neighbour's pair sum reads come first, so in 2D they share one cache line.
     /// Position.
     pub r: V,
+    /// Advection velocity v̂ (moves the particle; prescribed wall velocity for boundaries).
+    pub vhat: V,
+    /// Density ρ.
+    pub dens: f64,
+    /// Mass m.
+    pub mass: f64,
+    /// Smoothing length h.
+    pub h: f64,
+    /// P/ρ², cached for the pressure sum.
+    pub pdr2: f64,
+    /// The particle's kind.
+    pub iam: Kind,
+    /// Unique identifier, conserved through migration and restarts.
+    pub tag: u64,
     /// Velocity (the "true" velocity, used for viscosity and kinetic energy).
     pub v: V,
     /// Velocity at the start of the step (v0 of the leapfrog).
     pub v0: V,
-    /// Advection velocity v̂ (moves the particle; prescribed wall velocity for boundaries).
-    pub vhat: V,
     /// Total acceleration.
     pub f: V,
     /// Pressure acceleration.
@@ -67,18 +77,10 @@ pub struct Particle<V: Vector> {
     pub fb: V,
     /// Body (user) acceleration, e.g. gravity.
     pub ff: V,
-    /// Density ρ.
-    pub dens: f64,
     /// Rate of change of density dρ/dt.
     pub dddt: f64,
     /// Pressure P.
     pub press: f64,
-    /// P/ρ², cached for the pressure sum.
-    pub pdr2: f64,
-    /// Smoothing length h.
-    pub h: f64,
-    /// Mass m.
-    pub mass: f64,
     /// A free scalar for users (the Taylor–Green project writes the exact pressure here).
     pub colour: f64,
 }

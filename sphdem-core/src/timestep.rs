@@ -1,9 +1,14 @@
 //! Timestep limits of the original (original-behaviour.md section 2.6).
 
-/// CFL limit of one pair: dt ≤ CFL·h̄/v_sig (CFL = 0.6 in the original).
+/// CFL limit: dt ≤ CFL·h̄/v_sig (CFL = 0.6 in the original), here with the smallest h̄ and the
+/// largest v_sig of a particle's pairs (at least as strict as the per-pair minimum).
 #[inline(always)]
 pub fn cfl(cfl_factor: f64, hbar: f64, vsig: f64) -> f64 {
-    cfl_factor * hbar / vsig
+    if vsig > 0.0 {
+        cfl_factor * hbar / vsig
+    } else {
+        f64::INFINITY
+    }
 }
 
 /// Viscous diffusion limit: dt ≤ factor·h²/ν (factor 0.06 for Monaghan, 0.125 otherwise).

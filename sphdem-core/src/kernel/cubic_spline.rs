@@ -37,6 +37,17 @@ impl KernelShape for CubicSpline {
             0.0
         }
     }
+    #[inline(always)]
+    fn dk_over_q(q: f64) -> f64 {
+        if q <= 1.0 {
+            -2.0 + 1.5 * q
+        } else if q <= 2.0 {
+            let t = 2.0 - q;
+            -0.5 * t * t / q
+        } else {
+            0.0
+        }
+    }
 }
 
 impl Normalised<Vec1> for CubicSpline {

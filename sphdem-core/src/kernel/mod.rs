@@ -37,6 +37,11 @@ pub trait KernelShape: Send + Sync + 'static {
     fn k(q: f64) -> f64;
     /// Derivative K'(q) (zero beyond the support).
     fn dk(q: f64) -> f64;
+    /// K'(q)/q for q > 0, which kernels with a closed form override to avoid the division.
+    #[inline(always)]
+    fn dk_over_q(q: f64) -> f64 {
+        Self::dk(q) / q
+    }
 }
 
 /// A kernel shape together with its normalisation σ_d in the dimension of `V`.
@@ -58,8 +63,7 @@ pub trait Normalised<V: Vector>: KernelShape {
             return 0.0;
         }
         let hinv = 1.0 / h;
-        let q = r * hinv;
-        Self::SIGMA * hinv.powi(V::NDIM as i32 + 2) * Self::dk(q) / q
+        Self::SIGMA * hinv.powi(V::NDIM as i32 + 2) * Self::dk_over_q(r * hinv)
     }
 
     /// ∂W/∂h = -σ_d h^{-(d+1)} (d K(q) + q K'(q)), used by the grad-h (Ω) correction.
@@ -69,6 +73,37 @@ pub trait Normalised<V: Vector>: KernelShape {
         let q = r * hinv;
         let d = V::NDIM as f64;
         -Self::SIGMA * hinv.powi(V::NDIM as i32 + 1) * (d * Self::k(q) + q * Self::dk(q))
+    }
+}
+
+/// The kernel of one smoothing length with its factors precomputed, so a pair sum evaluates
+/// F(r, h) = σ_d h^{-(d+2)} K'(q)/q with no division or power.
+#[derive(Copy, Clone, Debug)]
+pub struct ScaledKernel {
+    /// h.
+    pub h: f64,
+    /// 1/h.
+    pub inv_h: f64,
+    /// σ_d h^{-(d+2)}.
+    pub f_scale: f64,
+}
+
+impl ScaledKernel {
+    /// The factors of kernel `K` in the dimension of `V` for smoothing length `h`.
+    #[inline(always)]
+    pub fn new<K: Normalised<V>, V: Vector>(h: f64) -> Self {
+        let inv_h = 1.0 / h;
+        ScaledKernel {
+            h,
+            inv_h,
+            f_scale: K::SIGMA * inv_h.powi(V::NDIM as i32 + 2),
+        }
+    }
+
+    /// F(r, h), so that ∇_a W = r_ab F.
+    #[inline(always)]
+    pub fn f<K: KernelShape>(&self, r: f64) -> f64 {
+        self.f_scale * K::dk_over_q(r * self.inv_h)
     }
 }
 

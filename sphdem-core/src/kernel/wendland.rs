@@ -36,6 +36,15 @@ impl KernelShape for Wendland {
             0.0
         }
     }
+    #[inline(always)]
+    fn dk_over_q(q: f64) -> f64 {
+        if q < 2.0 {
+            let t = 2.0 - q;
+            -10.0 * t * t * t
+        } else {
+            0.0
+        }
+    }
 }
 
 impl Normalised<DVec2> for Wendland {

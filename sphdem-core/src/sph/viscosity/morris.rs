@@ -13,8 +13,8 @@ impl<V: Vector> Viscosity<V> for Morris {
     const DIFFUSION_FACTOR: f64 = 0.125;
     #[inline(always)]
     fn accel(pair: &Pair<V>, rho_a: f64, rho_b: f64, m_b: f64, k: &ViscConsts) -> (V, f64) {
-        let coeff = m_b * k.nu * (rho_a + rho_b) / (rho_a * rho_b) * pair.dr.dot(pair.grad_w)
-            / (pair.r * pair.r + 0.01 * pair.hbar * pair.hbar);
+        let coeff = m_b * k.nu * (rho_a + rho_b) * pair.dr.dot(pair.grad_w)
+            / (rho_a * rho_b * (pair.r * pair.r + 0.01 * pair.hbar * pair.hbar));
         (pair.dv * coeff, 2.0 * k.c)
     }
 }
