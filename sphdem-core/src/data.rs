@@ -143,7 +143,7 @@ impl<V: Vector> ParticleData<V> {
     ///                           ghost: [0; 6], dens_drop: [0.0; 3] };
     /// let lattice = (0..100).map(|i| {
     ///     let r = DVec2::new((i % 10) as f64 + 0.5, (i / 10) as f64 + 0.5) * 0.1;
-    ///     Particle::sph(i as u64, r, DVec2::ZERO, 0.0, 10.0, 0.15)
+    ///     Particle::sph(i as u64, r, DVec2::ZERO, 1.0, 10.0, 0.15)
     /// }).collect();
     /// let mut data = ParticleData::new(lattice, 2.0, Box::new(SerialHalo::new(bounds)), Globals::default());
     /// data.rebuild().unwrap();
@@ -266,14 +266,19 @@ impl<V: Vector> ParticleData<V> {
         self.grid.fill(ps.len(), |i| (ps[i].r, ps[i].h));
         self.grid.sort_within_cells(|i| ps[i as usize].tag);
         self.scratch.clear();
-        self.scratch
-            .extend(self.grid.entries().iter().map(|e| self.particles[e.index as usize]));
+        self.scratch.extend(
+            self.grid
+                .entries()
+                .iter()
+                .map(|e| self.particles[e.index as usize]),
+        );
         std::mem::swap(&mut self.particles, &mut self.scratch);
 
         self.halo.make_ghosts(&mut self.particles, reach);
         let ps = &self.particles;
         self.grid.fill(ps.len(), |i| (ps[i].r, ps[i].h));
-        self.lists.build(&self.grid, self.n_local, |i| ps[i].r, reach);
+        self.lists
+            .build(&self.grid, self.n_local, |i| ps[i].r, reach);
         self.r_build.clear();
         self.r_build.extend(ps[..self.n_local].iter().map(|p| p.r));
         Ok(())

@@ -201,7 +201,7 @@ impl<V: Vector> Halo<V> for SerialHalo<V> {
                 let x = p.r.get(d);
                 let t = if b.periodic[d] {
                     if x < lo {
-                        Transform::periodic(d, len, b.dens_drop[d] * -1.0)
+                        Transform::periodic(d, len, -b.dens_drop[d])
                     } else if x >= hi {
                         Transform::periodic(d, -len, b.dens_drop[d])
                     } else {

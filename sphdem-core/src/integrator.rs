@@ -15,6 +15,7 @@ use crate::data::ParticleData;
 use crate::error::SimError;
 use crate::globals::Globals;
 use crate::halo::Halo;
+use crate::hooks::CustomSim;
 use crate::kernel::{KernelShape, Normalised, ScaledKernel};
 use crate::params::Params;
 use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
@@ -27,7 +28,6 @@ use crate::sph::viscosity::{ViscConsts, Viscosity};
 use crate::sph::Pair;
 use crate::timestep;
 use crate::vector::Vector;
-use crate::hooks::CustomSim;
 use rayon::prelude::*;
 use std::marker::PhantomData;
 use std::time::Instant;
@@ -167,11 +167,7 @@ impl<S: Scheme> Simulation<S> {
         let dt_force = self.compute_forces();
         let g = &self.data.globals;
         let p = &self.params;
-        let dt = self
-            .data
-            .halo()
-            .min_all(dt_force)
-            .min(p.output_interval());
+        let dt = self.data.halo().min_all(dt_force).min(p.output_interval());
         let kick = 0.5 * (g.dt + dt);
         let damp = if g.time < p.damptime { 0.98 } else { 1.0 };
         self.data.locals_mut().par_iter_mut().for_each(|p| {

@@ -208,7 +208,13 @@ pub struct VerletLists {
 impl VerletLists {
     /// Build the lists of the first `n` points from the filled `grid`: all entries within
     /// `radius` of point i (itself excluded). Candidates keep the grid's cell order.
-    pub fn build<V: Vector>(&mut self, grid: &CellGrid<V>, n: usize, point: impl Fn(usize) -> V, radius: f64) {
+    pub fn build<V: Vector>(
+        &mut self,
+        grid: &CellGrid<V>,
+        n: usize,
+        point: impl Fn(usize) -> V,
+        radius: f64,
+    ) {
         let r2max = radius * radius;
         self.start.clear();
         self.list.clear();

@@ -4,7 +4,7 @@
 //! components (zero beyond NDIM). Positions and velocities pass through the user's `r_filter` and
 //! `v_filter` first.
 
-use crate::vtk::{Array, Values, Vtu};
+use crate::vtk::{Array, Encoding, Values, Vtu};
 use crate::IoError;
 use sphdem_core::particle::Particle;
 use sphdem_core::vector::Vector;
@@ -33,8 +33,16 @@ pub fn output_vtu<V: Vector>(
     let point_data = vec![
         Array::new("dens", 1, scalar(ps, |p| p.dens)),
         Array::new("press", 1, scalar(ps, |p| p.press)),
-        Array::new("tag", 1, Values::I64(ps.iter().map(|p| p.tag as i64).collect())),
-        Array::new("iam", 1, Values::I32(ps.iter().map(|p| p.iam as i32).collect())),
+        Array::new(
+            "tag",
+            1,
+            Values::I64(ps.iter().map(|p| p.tag as i64).collect()),
+        ),
+        Array::new(
+            "iam",
+            1,
+            Values::I32(ps.iter().map(|p| p.iam as i32).collect()),
+        ),
         Array::new("v", 3, vec3(ps, |p| v_filter(p.v, p.r))),
         Array::new("vhat", 3, vec3(ps, |p| v_filter(p.vhat, p.r))),
         Array::new("h", 1, scalar(ps, |p| p.h)),
@@ -56,12 +64,13 @@ pub fn output_vtu<V: Vector>(
 /// Write the output VTU of `particles` to `path`.
 pub fn write_output<V: Vector>(
     path: &Path,
+    encoding: Encoding,
     particles: &[Particle<V>],
     time: f64,
     r_filter: impl Fn(V) -> V,
     v_filter: impl Fn(V, V) -> V,
 ) -> Result<Vtu, IoError> {
     let vtu = output_vtu(particles, time, r_filter, v_filter);
-    vtu.write(path)?;
+    vtu.write(path, encoding)?;
     Ok(vtu)
 }

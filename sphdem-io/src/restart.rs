@@ -2,7 +2,7 @@
 //! plus the run's [`Params`] and [`Globals`] as field data, so that a run restarted from one
 //! continues bit for bit (the original's restarts were lossy: original-behaviour.md section 5).
 
-use crate::vtk::{Array, Values, Vtu};
+use crate::vtk::{Array, Encoding, Values, Vtu};
 use crate::IoError;
 use sphdem_core::globals::Globals;
 use sphdem_core::params::Params;
@@ -22,7 +22,11 @@ pub struct Restart<V: Vector> {
 }
 
 type VecField<V> = (&'static str, fn(&Particle<V>) -> V, fn(&mut Particle<V>, V));
-type ScalarField<V> = (&'static str, fn(&Particle<V>) -> f64, fn(&mut Particle<V>, f64));
+type ScalarField<V> = (
+    &'static str,
+    fn(&Particle<V>) -> f64,
+    fn(&mut Particle<V>, f64),
+);
 
 fn vector_fields<V: Vector>() -> [VecField<V>; 7] {
     [
@@ -68,7 +72,11 @@ pub fn write_restart<V: Vector>(path: &Path, r: &Restart<V>) -> Result<(), IoErr
     field.push(Array::new("CUSTOM", 9, Values::F64(g.custom.to_vec())));
     let mut point_data = vec![
         Array::new("tag", 1, Values::U64(ps.iter().map(|p| p.tag).collect())),
-        Array::new("iam", 1, Values::I32(ps.iter().map(|p| p.iam as i32).collect())),
+        Array::new(
+            "iam",
+            1,
+            Values::I32(ps.iter().map(|p| p.iam as i32).collect()),
+        ),
     ];
     for (name, get, _) in vector_fields::<V>() {
         point_data.push(Array::new(name, 3, xyz(ps, get)));
@@ -85,7 +93,7 @@ pub fn write_restart<V: Vector>(path: &Path, r: &Restart<V>) -> Result<(), IoErr
         points: Some(Array::new("Points", 3, xyz(ps, |p| p.r))),
         point_data,
     }
-    .write(path)
+    .write(path, Encoding::Raw)
 }
 
 /// Read a restart file written by [`write_restart`], checking it is complete and matches NDIM.

@@ -100,6 +100,37 @@ impl Array {
     }
 }
 
+/// How the appended data block is stored.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub enum Encoding {
+    /// Raw little-endian bytes (the default: smallest and fastest; ParaView reads it).
+    #[default]
+    Raw,
+    /// Each array block base64-encoded (for readers that cannot take raw bytes in XML).
+    Base64,
+}
+
+/// Standard base64 (RFC 4648) of `bytes`, appended to `out`.
+fn base64(bytes: &[u8], out: &mut Vec<u8>) {
+    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    for c in bytes.chunks(3) {
+        let b = [c[0], *c.get(1).unwrap_or(&0), *c.get(2).unwrap_or(&0)];
+        let n = (b[0] as u32) << 16 | (b[1] as u32) << 8 | b[2] as u32;
+        out.push(A[(n >> 18) as usize & 63]);
+        out.push(A[(n >> 12) as usize & 63]);
+        out.push(if c.len() > 1 {
+            A[(n >> 6) as usize & 63]
+        } else {
+            b'='
+        });
+        out.push(if c.len() > 2 {
+            A[n as usize & 63]
+        } else {
+            b'='
+        });
+    }
+}
+
 /// The content of one `.vtu` file: points, per-point arrays and field data.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Vtu {
@@ -136,7 +167,7 @@ impl Vtu {
     }
 
     /// Serialise to bytes.
-    pub fn to_bytes(&self, path: &Path) -> Result<Vec<u8>, IoError> {
+    pub fn to_bytes(&self, path: &Path, encoding: Encoding) -> Result<Vec<u8>, IoError> {
         let n = self.num_points();
         let cells = [
             Array::new("connectivity", 1, Values::I64((0..n as i64).collect())),
@@ -154,9 +185,17 @@ impl Vtu {
         root.push_attribute(("header_type", "UInt64"));
         e(w.write_event(Event::Start(root)))?;
         e(w.write_event(Event::Start(BytesStart::new("UnstructuredGrid"))))?;
+        let mut block = Vec::new();
         let mut push = |w: &mut Writer<Vec<u8>>, a: &Array, field: bool| {
             let el = data_array(a, blob.len(), field);
-            a.values.append_bytes(&mut blob);
+            match encoding {
+                Encoding::Raw => a.values.append_bytes(&mut blob),
+                Encoding::Base64 => {
+                    block.clear();
+                    a.values.append_bytes(&mut block);
+                    base64(&block, &mut blob);
+                }
+            }
             e(w.write_event(Event::Empty(el)))
         };
         if !self.field.is_empty() {
@@ -190,18 +229,21 @@ impl Vtu {
         e(w.write_event(Event::End(BytesEnd::new("Piece"))))?;
         e(w.write_event(Event::End(BytesEnd::new("UnstructuredGrid"))))?;
         let mut out = w.into_inner();
-        out.extend_from_slice(b"\n <AppendedData encoding=\"raw\">\n  _");
+        out.extend_from_slice(match encoding {
+            Encoding::Raw => b"\n <AppendedData encoding=\"raw\">_",
+            Encoding::Base64 => b"\n <AppendedData encoding=\"base64\">_",
+        });
         out.extend_from_slice(&blob);
         out.extend_from_slice(b"\n </AppendedData>\n</VTKFile>\n");
         Ok(out)
     }
 
     /// Write atomically to `path`.
-    pub fn write(&self, path: &Path) -> Result<(), IoError> {
-        crate::atomic::write_atomic(path, &self.to_bytes(path)?)
+    pub fn write(&self, path: &Path, encoding: Encoding) -> Result<(), IoError> {
+        crate::atomic::write_atomic(path, &self.to_bytes(path, encoding)?)
     }
 
-    /// Read a file written by [`Vtu::write`] (appended raw data, UInt64 headers).
+    /// Read a file written by [`Vtu::write`] with [`Encoding::Raw`] (UInt64 headers).
     pub fn read(path: &Path) -> Result<Vtu, IoError> {
         let bytes = std::fs::read(path).map_err(|e| {
             IoError::new(
@@ -224,12 +266,25 @@ impl Vtu {
             .windows(marker.len())
             .position(|w| w == marker)
             .ok_or_else(|| corrupt("no AppendedData section"))?;
+        let tag_end = bytes[head_end..]
+            .iter()
+            .position(|&b| b == b'>')
+            .ok_or_else(|| corrupt("unterminated AppendedData tag"))?;
+        if !bytes[head_end..head_end + tag_end]
+            .windows(5)
+            .any(|w| w == b"\"raw\"")
+        {
+            return Err(corrupt(
+                "appended data is not raw; sphdem writes restarts raw",
+            ));
+        }
         let data_start = bytes[head_end..]
             .iter()
             .position(|&b| b == b'_')
             .map(|p| head_end + p + 1)
             .ok_or_else(|| corrupt("no '_' starting the appended data"))?;
-        let head = std::str::from_utf8(&bytes[..head_end]).map_err(|_| corrupt("non-UTF-8 header"))?;
+        let head =
+            std::str::from_utf8(&bytes[..head_end]).map_err(|_| corrupt("non-UTF-8 header"))?;
         let mut reader = quick_xml::Reader::from_str(head);
         reader.config_mut().check_end_names = false;
         let mut section = String::new();
@@ -238,7 +293,10 @@ impl Vtu {
             match reader.read_event() {
                 Ok(Event::Start(el)) => {
                     let name = String::from_utf8_lossy(el.name().as_ref()).into_owned();
-                    if matches!(name.as_str(), "FieldData" | "PointData" | "Points" | "Cells") {
+                    if matches!(
+                        name.as_str(),
+                        "FieldData" | "PointData" | "Points" | "Cells"
+                    ) {
                         section = name;
                     }
                 }

@@ -38,7 +38,9 @@ pub fn split_domain(
                 rem /= split[d];
             }
             let size = |d: usize| (upper[d] - lower[d]) / split[d] as f64;
-            let lo: Vec<f64> = (0..ndim).map(|d| lower[d] + c[d] as f64 * size(d)).collect();
+            let lo: Vec<f64> = (0..ndim)
+                .map(|d| lower[d] + c[d] as f64 * size(d))
+                .collect();
             let hi: Vec<f64> = (0..ndim)
                 .map(|d| {
                     if c[d] + 1 == split[d] {

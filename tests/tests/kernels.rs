@@ -41,11 +41,26 @@ fn gradient_error<K: Normalised<V>, V: Vector>() -> f64 {
 
 fn check<K: Normalised<V>, V: Vector>(n: usize) {
     let i = integral::<K, V>(n);
-    assert!((i - 1.0).abs() < 2e-4, "{} in {}D integrates to {i}", K::NAME, V::NDIM);
+    assert!(
+        (i - 1.0).abs() < 2e-4,
+        "{} in {}D integrates to {i}",
+        K::NAME,
+        V::NDIM
+    );
     let g = gradient_error::<K, V>();
-    assert!(g < 1e-6, "{} in {}D: gradient differs from dW/dr by {g}", K::NAME, V::NDIM);
+    assert!(
+        g < 1e-6,
+        "{} in {}D: gradient differs from dW/dr by {g}",
+        K::NAME,
+        V::NDIM
+    );
     let m0 = sphdem_core::kernel::radial_moment::<K, V>(0);
-    assert!((m0 - 1.0).abs() < 1e-9, "{} in {}D radial moment {m0}", K::NAME, V::NDIM);
+    assert!(
+        (m0 - 1.0).abs() < 1e-9,
+        "{} in {}D radial moment {m0}",
+        K::NAME,
+        V::NDIM
+    );
 }
 
 #[test]
@@ -79,5 +94,9 @@ fn hann_1d_2d_3d() {
 #[test]
 fn monaghan_factor_matches_original_for_2d_cubic() {
     let k = sphdem_core::sph::viscosity::ViscConsts::new::<CubicSpline, DVec2>(1.0, 1.0);
-    assert!((k.monaghan_k - 112.0 / 15.0).abs() < 1e-3, "{}", k.monaghan_k);
+    assert!(
+        (k.monaghan_k - 112.0 / 15.0).abs() < 1e-3,
+        "{}",
+        k.monaghan_k
+    );
 }

@@ -15,7 +15,9 @@ fn cell_grid_matches_brute_force_with_periodic_images() {
     // scattered points with a reproducible pseudo-random sequence and varying h
     let mut s = 12345u64;
     let mut rnd = || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (s >> 11) as f64 / (1u64 << 53) as f64
     };
     let ps: Vec<_> = (0..400)
@@ -24,7 +26,12 @@ fn cell_grid_matches_brute_force_with_periodic_images() {
             Particle::sph(i, r, DVec2::ZERO, 1.0, 1.0, 0.03 + 0.02 * rnd())
         })
         .collect();
-    let mut data = ParticleData::new(ps.clone(), 2.0, Box::new(SerialHalo::new(bounds)), Globals::default());
+    let mut data = ParticleData::new(
+        ps.clone(),
+        2.0,
+        Box::new(SerialHalo::new(bounds)),
+        Globals::default(),
+    );
     data.rebuild().unwrap();
     let len = DVec2::new(1.0, 0.7);
     for (i, a) in data.locals().iter().enumerate() {

@@ -49,7 +49,11 @@ impl Scheme for TaylorGreen {
     const ANTICLUMPING: bool = cfg!(not(feature = "NO_ANTICLUMPING"));
     const PARTICLE_SHIFTING: bool = cfg!(feature = "PARTICLE_SHIFTING");
     const TIME_OVERIDE: Option<f64> = if TIME_OVERIDE { Some(START_TIME) } else { None };
-    const NSTEP_OVERIDE: Option<u64> = if NSTEP_OVERIDE { Some(START_NSTEP) } else { None };
+    const NSTEP_OVERIDE: Option<u64> = if NSTEP_OVERIDE {
+        Some(START_NSTEP)
+    } else {
+        None
+    };
 }
 
 /// The values a sweep may change without editing customConstants.rs.
@@ -199,4 +203,83 @@ impl CustomOutput<Vect> for Hooks {
 /// max|v| over the fluid particles.
 pub fn max_speed<V: Vector>(ps: &[Particle<V>]) -> f64 {
     ps.iter().map(|p| p.v.norm()).fold(0.0, f64::max)
+}
+
+/// The decay of a run, sampled at evenly spaced times (in memory, no files).
+#[derive(Clone, Debug, Default)]
+pub struct Decay {
+    /// Sample times.
+    pub time: Vec<f64>,
+    /// max|v| over the particles at each sample.
+    pub max_v: Vec<f64>,
+    /// Kinetic energy at each sample.
+    pub kinetic_energy: Vec<f64>,
+    /// The exact decay e^{−8π²νt} at each sample.
+    pub exact: Vec<f64>,
+    /// Steps taken.
+    pub steps: u64,
+    /// Number of particles.
+    pub particles: usize,
+    /// Wall-clock seconds spent stepping.
+    pub step_seconds: f64,
+}
+
+impl Decay {
+    /// Relative error of max|v| at sample i against max|v|(0)·e^{−8π²νt}.
+    pub fn max_v_error(&self, i: usize) -> f64 {
+        self.max_v[i] / (self.max_v[0] * self.exact[i]) - 1.0
+    }
+
+    /// Relative error of the kinetic energy at sample i against KE(0)·e^{−16π²νt}.
+    pub fn energy_error(&self, i: usize) -> f64 {
+        self.kinetic_energy[i] / (self.kinetic_energy[0] * self.exact[i] * self.exact[i]) - 1.0
+    }
+
+    /// Relative error of max|v| at the last sample.
+    pub fn final_error(&self) -> f64 {
+        self.max_v_error(self.time.len() - 1)
+    }
+
+    /// Particle-steps per second of the stepping.
+    pub fn throughput(&self) -> f64 {
+        self.steps as f64 * self.particles as f64 / self.step_seconds.max(1e-12)
+    }
+}
+
+/// Run `case` in memory up to `case.maxtime`, sampling `samples` times after t = 0.
+pub fn decay(case: &Case, samples: usize) -> Result<Decay, sphdem_core::error::SimError> {
+    use sphdem_core::diagnostics::summarise;
+    use sphdem_core::prelude::{NoHooks, SerialHalo, Simulation};
+    let p = params(case);
+    let nu = p.viscosity;
+    let halo = SerialHalo::new(p.boundaries::<Vect>());
+    let mut sim = Simulation::<TaylorGreen>::new(
+        initial_particles(case),
+        p,
+        Globals::default(),
+        Box::new(halo),
+    )?;
+    let mut out = Decay {
+        particles: sim.data.locals().len(),
+        ..Default::default()
+    };
+    let record = |sim: &Simulation<TaylorGreen>, out: &mut Decay| {
+        let s = summarise(&sim.data);
+        let t = sim.globals().time;
+        out.time.push(t);
+        out.max_v.push(s.max_v);
+        out.kinetic_energy.push(s.kinetic_energy);
+        out.exact.push(exact_decay(t, nu));
+    };
+    record(&sim, &mut out);
+    for k in 1..=samples {
+        let t_sample = case.maxtime * k as f64 / samples as f64;
+        while sim.globals().time < t_sample * (1.0 - 1e-12) {
+            sim.step(&mut NoHooks)?;
+        }
+        record(&sim, &mut out);
+    }
+    out.steps = sim.globals().step;
+    out.step_seconds = sim.globals().timers.step;
+    Ok(out)
 }

@@ -59,4 +59,3 @@ impl Normalised<DVec2> for CubicSpline {
 impl Normalised<DVec3> for CubicSpline {
     const SIGMA: f64 = 3.0 / (2.0 * PI);
 }
-

@@ -35,6 +35,9 @@ pub struct RunArgs {
     /// No progress output
     #[arg(long, short)]
     pub quiet: bool,
+    /// Write output files with base64 instead of raw appended data (restarts stay raw)
+    #[arg(long)]
+    pub base64: bool,
 }
 
 /// What a finished run reports.
@@ -81,11 +84,17 @@ fn check_names(args: &RunArgs) -> Result<PathBuf, DriverError> {
     if !input.exists() {
         let have = available_restarts(&args.input);
         let hint = if have.is_empty() {
-            format!("no restart files of {:?} exist; run ./setup {} first", args.input, args.input)
+            format!(
+                "no restart files of {:?} exist; run ./setup {} first",
+                args.input, args.input
+            )
         } else {
             format!(
                 "restarts exist for steps {}",
-                have.iter().map(u64::to_string).collect::<Vec<_>>().join(", ")
+                have.iter()
+                    .map(u64::to_string)
+                    .collect::<Vec<_>>()
+                    .join(", ")
             )
         };
         return Err(DriverError::Usage(format!(
@@ -125,6 +134,7 @@ fn check_names(args: &RunArgs) -> Result<PathBuf, DriverError> {
 /// The files of one output.
 struct Writer {
     base: String,
+    base64: bool,
     globals: GlobalsFile,
     series: Vec<(f64, String)>,
 }
@@ -140,8 +150,14 @@ impl Writer {
         let g = sim.globals().clone();
         let k = g.out_step;
         let ps = sim.data.locals();
+        let encoding = if self.base64 {
+            vtk::Encoding::Base64
+        } else {
+            vtk::Encoding::Raw
+        };
         let vtu = output::write_output(
             &naming::output_vtu(&self.base, k, 0),
+            encoding,
             ps,
             g.time,
             |r| hooks.r_filter(r),
@@ -164,6 +180,9 @@ impl Writer {
                     globals: g.clone(),
                 },
             )?;
+            // A run restarted from this file starts with a full rebuild at these positions;
+            // doing the same here keeps the two runs bit-identical.
+            sim.data.rebuild()?;
         }
         sim.data.globals.timers.io += t0.elapsed().as_secs_f64();
         let g = sim.globals().clone();
@@ -222,6 +241,7 @@ pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     )?;
     let mut writer = Writer {
         base: args.output.clone(),
+        base64: args.base64,
         globals: GlobalsFile::create(&naming::globals(&args.output, 0)),
         series: Vec::new(),
     };

@@ -71,7 +71,10 @@ pub fn write_initial<V: Vector>(
     params.validate()?;
     check_particles(&particles, &params)?;
     let name = &args.name;
-    if let Some(dir) = Path::new(name).parent().filter(|d| !d.as_os_str().is_empty()) {
+    if let Some(dir) = Path::new(name)
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+    {
         if !dir.is_dir() {
             return Err(DriverError::Usage(format!(
                 "directory {} does not exist; create it first",

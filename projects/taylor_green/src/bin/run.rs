@@ -14,5 +14,8 @@ struct Cli {
 
 fn main() {
     let cli = Cli::parse();
-    exit_on_error("run", run::<TaylorGreen, _>(&cli.run, Hooks::new).map(|_| ()));
+    exit_on_error(
+        "run",
+        run::<TaylorGreen, _>(&cli.run, Hooks::new).map(|_| ()),
+    );
 }
