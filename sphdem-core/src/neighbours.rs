@@ -207,30 +207,57 @@ pub struct VerletLists {
 
 impl VerletLists {
     /// Build the lists of the first `n` points from the filled `grid`: all entries within
-    /// `radius` of point i (itself excluded). Candidates keep the grid's cell order.
+    /// `radius` of point i (itself excluded). Candidates keep the grid's cell order. Two parallel
+    /// passes: count, then fill each particle's own slice.
     pub fn build<V: Vector>(
         &mut self,
         grid: &CellGrid<V>,
         n: usize,
-        point: impl Fn(usize) -> V,
+        point: impl Fn(usize) -> V + Sync,
         radius: f64,
     ) {
+        use rayon::prelude::*;
         let r2max = radius * radius;
-        self.start.clear();
-        self.list.clear();
-        self.start.push(0);
-        for i in 0..n {
+        let visit = |i: usize, f: &mut dyn FnMut(u32)| {
             let r = point(i);
             let rows = grid.rows(r);
             for &(a, b) in &rows.ranges[..rows.len] {
                 for e in &grid.entries[a as usize..b as usize] {
                     if e.index as usize != i && (r - e.r).norm2() < r2max {
-                        self.list.push(e.index);
+                        f(e.index);
                     }
                 }
             }
-            self.start.push(self.list.len() as u32);
+        };
+        self.start.clear();
+        self.start.resize(n + 1, 0);
+        self.start[1..]
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(i, c)| {
+                let mut count = 0;
+                visit(i, &mut |_| count += 1);
+                *c = count;
+            });
+        for i in 0..n {
+            self.start[i + 1] += self.start[i];
         }
+        self.list.clear();
+        self.list.resize(self.start[n] as usize, 0);
+        let mut slices = Vec::with_capacity(n);
+        let mut rest = self.list.as_mut_slice();
+        for i in 0..n {
+            let (head, tail) = rest.split_at_mut((self.start[i + 1] - self.start[i]) as usize);
+            slices.push(head);
+            rest = tail;
+        }
+        slices.into_par_iter().enumerate().for_each(|(i, out)| {
+            let mut k = 0;
+            visit(i, &mut |j| {
+                out[k] = j;
+                k += 1;
+            });
+        });
     }
 
     /// The candidates of particle i.

@@ -1,1 +1,426 @@
-fn main() {}
+//! # sphdem: the project's command-line tools
+//!
+//! - `sphdem validate taylor_green`: run the case end to end (setup, run, files), compare with the
+//!   analytic solution, print the error and write a PNG of the decay against the exact one;
+//! - `sphdem bench taylor_green --nx 25,50,100,200`: run time against error, as a table, a CSV and
+//!   a PNG;
+//! - `sphdem stress taylor_green`: sweep the CFL factor and the initial-position noise and report
+//!   where runs stay stable and bounded.
+
+mod font;
+mod plot;
+mod png;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use plot::{Plot, Series, PALETTE};
+use sphdem_io::{globals_file, naming};
+use sphdem_mpi::driver::{exit_on_error, run, write_initial, DriverError, RunArgs, SetupArgs};
+use std::path::{Path, PathBuf};
+use taylor_green::{decay, exact_decay, Case, Hooks, TaylorGreen};
+
+#[derive(Parser)]
+#[command(
+    name = "sphdem",
+    version,
+    about = "Validation, benchmarks and stress tests of sphdem"
+)]
+struct Cli {
+    /// Worker threads (default: all cores; 1 measures one core)
+    #[arg(long, global = true)]
+    threads: Option<usize>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// The validation cases.
+#[derive(Copy, Clone, Debug, ValueEnum)]
+enum CaseName {
+    /// The Taylor–Green vortex (projects/taylor_green)
+    #[value(name = "taylor_green")]
+    TaylorGreen,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a case end to end and compare it with its analytic solution
+    Validate {
+        /// The case
+        case: CaseName,
+        /// Particles per side
+        #[arg(long, default_value_t = 50)]
+        nx: usize,
+        /// Directory for the run's files and the plot
+        #[arg(long, default_value = "validation")]
+        dir: PathBuf,
+        /// Largest acceptable relative error of max|v| at the end
+        #[arg(long, default_value_t = 0.02)]
+        bound: f64,
+    },
+    /// Run time against error over a list of resolutions
+    Bench {
+        /// The case
+        case: CaseName,
+        /// Resolutions (particles per side)
+        #[arg(long, value_delimiter = ',', default_value = "25,50,100,200")]
+        nx: Vec<usize>,
+        /// Directory for the CSV and the plot
+        #[arg(long, default_value = "bench")]
+        dir: PathBuf,
+    },
+    /// Sweep the CFL factor and the initial noise; report the stable region
+    Stress {
+        /// The case
+        case: CaseName,
+        /// Particles per side
+        #[arg(long, default_value_t = 30)]
+        nx: usize,
+        /// End time of each run
+        #[arg(long, default_value_t = 1.0)]
+        maxtime: f64,
+        /// CFL factors to try
+        #[arg(long, value_delimiter = ',', default_value = "0.3,0.6,0.9,1.2,1.5,2.0")]
+        cfl: Vec<f64>,
+        /// Initial position noise, as fractions of PSEP
+        #[arg(long, value_delimiter = ',', default_value = "0,0.05,0.1,0.2,0.3")]
+        noise: Vec<f64>,
+        /// Directory for the CSV
+        #[arg(long, default_value = "stress")]
+        dir: PathBuf,
+    },
+}
+
+fn io_err(path: &Path, e: impl std::fmt::Display) -> DriverError {
+    DriverError::Usage(format!("{}: {e}", path.display()))
+}
+
+fn make_dir(dir: &Path) -> Result<(), DriverError> {
+    std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))
+}
+
+fn validate(nx: usize, dir: &Path, bound: f64) -> Result<bool, DriverError> {
+    let dir = dir.join(format!("taylor_green_nx{nx}"));
+    make_dir(&dir)?;
+    let case = Case {
+        nx,
+        ..Default::default()
+    };
+    let init = dir.join("tg").to_string_lossy().into_owned();
+    let out = dir.join("out").to_string_lossy().into_owned();
+    let params = taylor_green::params(&case);
+    let nu = params.viscosity;
+    eprintln!(
+        "validate: Taylor–Green, nx = {nx}, Re = {}, t = {}, files in {}",
+        case.re,
+        case.maxtime,
+        dir.display()
+    );
+    write_initial(
+        &SetupArgs {
+            name: init.clone(),
+            force: true,
+        },
+        taylor_green::initial_particles(&case),
+        params,
+    )?;
+    let report = run::<TaylorGreen, _>(
+        &RunArgs {
+            input: init,
+            step: 0,
+            output: out.clone(),
+            maxtime: None,
+            overwrite: true,
+            quiet: false,
+            base64: false,
+        },
+        Hooks::new,
+    )?;
+    let table = globals_file::read_table(&naming::globals(&out, 0))?;
+    let col = |name: &str| {
+        table
+            .column(name)
+            .ok_or_else(|| DriverError::Usage(format!("Globals file lacks column {name}")))
+    };
+    let (t, v, ke) = (col("time")?, col("max_v")?, col("kinetic_energy")?);
+    let v0 = v[0];
+    let err: Vec<f64> = t
+        .iter()
+        .zip(&v)
+        .map(|(t, v)| v / (v0 * exact_decay(*t, nu)) - 1.0)
+        .collect();
+    let last = err.len() - 1;
+    let worst = err.iter().fold(0.0f64, |m, e| m.max(e.abs()));
+    let ke_err = ke[last] / (ke[0] * exact_decay(t[last], nu).powi(2)) - 1.0;
+    println!(
+        "Taylor–Green vortex, Re = {}, nx = {nx} ({} particles), t = {:.4}",
+        case.re, report.particles, t[last]
+    );
+    println!(
+        "  max|v| relative error at t = {:.2}: {:+.3} %",
+        t[last],
+        100.0 * err[last]
+    );
+    println!(
+        "  largest |error| over the run:      {:.3} %",
+        100.0 * worst
+    );
+    println!(
+        "  kinetic energy error at the end:   {:+.3} %",
+        100.0 * ke_err
+    );
+    println!(
+        "  {} steps in {:.2} s ({:.3e} particle-steps/s)",
+        report.steps,
+        report.step_seconds,
+        report.steps as f64 * report.particles as f64 / report.step_seconds
+    );
+    let png = dir.join("taylor_green_decay.png");
+    Plot {
+        title: format!("Taylor-Green Re {} nx {nx}", case.re),
+        x_label: "time".into(),
+        y_label: "max|v| / max|v|(0), KE / KE(0)".into(),
+        log_x: false,
+        log_y: true,
+        series: vec![
+            Series {
+                label: "sphdem max|v|".into(),
+                points: t.iter().zip(&v).map(|(t, v)| (*t, v / v0)).collect(),
+                colour: PALETTE[0],
+                markers: false,
+            },
+            Series {
+                label: "exact exp(-8 pi2 nu t)".into(),
+                points: t.iter().map(|t| (*t, exact_decay(*t, nu))).collect(),
+                colour: PALETTE[1],
+                markers: false,
+            },
+            Series {
+                label: "sphdem KE".into(),
+                points: t.iter().zip(&ke).map(|(t, k)| (*t, k / ke[0])).collect(),
+                colour: PALETTE[2],
+                markers: false,
+            },
+            Series {
+                label: "exact KE".into(),
+                points: t
+                    .iter()
+                    .map(|t| (*t, exact_decay(*t, nu).powi(2)))
+                    .collect(),
+                colour: PALETTE[3],
+                markers: false,
+            },
+        ],
+    }
+    .write(&png)
+    .map_err(|e| io_err(&png, e))?;
+    println!("  plot: {}", png.display());
+    let ok = err[last].abs() <= bound;
+    println!(
+        "  {} (bound {:.1} %)",
+        if ok { "PASS" } else { "FAIL" },
+        100.0 * bound
+    );
+    Ok(ok)
+}
+
+/// Least-squares slope of log|e| against log nx: the observed order of convergence.
+fn order(nx: &[usize], err: &[f64]) -> f64 {
+    let xs: Vec<f64> = nx.iter().map(|&n| (n as f64).ln()).collect();
+    let ys: Vec<f64> = err.iter().map(|e| e.abs().max(1e-12).ln()).collect();
+    let n = xs.len() as f64;
+    let (mx, my) = (xs.iter().sum::<f64>() / n, ys.iter().sum::<f64>() / n);
+    let sxy: f64 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum();
+    let sxx: f64 = xs.iter().map(|x| (x - mx).powi(2)).sum();
+    -sxy / sxx
+}
+
+fn bench(nx: &[usize], dir: &Path) -> Result<(), DriverError> {
+    make_dir(dir)?;
+    let csv_path = dir.join("bench_taylor_green.csv");
+    let mut csv = csv::Writer::from_path(&csv_path).map_err(|e| io_err(&csv_path, e))?;
+    let header = [
+        "nx",
+        "particles",
+        "steps",
+        "seconds",
+        "particle_steps_per_s",
+        "error_final",
+        "error_max",
+        "ke_error",
+    ];
+    csv.write_record(header).map_err(|e| io_err(&csv_path, e))?;
+    println!(
+        "{:>5} {:>9} {:>7} {:>9} {:>14} {:>11} {:>11} {:>10}",
+        "nx", "particles", "steps", "time [s]", "part-steps/s", "err(t=2)", "max|err|", "KE err"
+    );
+    let (mut errs, mut points) = (Vec::new(), Vec::new());
+    for &n in nx {
+        let case = Case {
+            nx: n,
+            ..Default::default()
+        };
+        let d = decay(&case, 20)?;
+        let last = d.time.len() - 1;
+        let worst = (1..d.time.len())
+            .map(|i| d.max_v_error(i).abs())
+            .fold(0.0, f64::max);
+        let row = [
+            n as f64,
+            d.particles as f64,
+            d.steps as f64,
+            d.step_seconds,
+            d.throughput(),
+            d.final_error(),
+            worst,
+            d.energy_error(last),
+        ];
+        println!(
+            "{:>5} {:>9} {:>7} {:>9.2} {:>14.3e} {:>+10.3}% {:>10.3}% {:>+9.3}%",
+            n,
+            d.particles,
+            d.steps,
+            d.step_seconds,
+            row[4],
+            100.0 * row[5],
+            100.0 * row[6],
+            100.0 * row[7]
+        );
+        csv.write_record(row.iter().map(|x| format!("{x:.6e}")))
+            .map_err(|e| io_err(&csv_path, e))?;
+        errs.push(worst);
+        points.push((d.step_seconds, worst));
+    }
+    csv.flush().map_err(|e| io_err(&csv_path, e))?;
+    if nx.len() > 1 {
+        println!("observed order of max|err| in nx: {:.2}", order(nx, &errs));
+    }
+    let png = dir.join("bench_taylor_green.png");
+    Plot {
+        title: "Taylor-Green Re 100 t 2: run time against error".into(),
+        x_label: "run time (s)".into(),
+        y_label: "max relative error of max|v|".into(),
+        log_x: true,
+        log_y: true,
+        series: vec![Series {
+            label: format!(
+                "sphdem nx {}",
+                nx.iter()
+                    .map(|n| n.to_string())
+                    .collect::<Vec<_>>()
+                    .join(",")
+            ),
+            points,
+            colour: PALETTE[0],
+            markers: true,
+        }],
+    }
+    .write(&png)
+    .map_err(|e| io_err(&png, e))?;
+    println!("csv: {}\nplot: {}", csv_path.display(), png.display());
+    Ok(())
+}
+
+fn stress(
+    nx: usize,
+    maxtime: f64,
+    cfls: &[f64],
+    noises: &[f64],
+    dir: &Path,
+) -> Result<(), DriverError> {
+    make_dir(dir)?;
+    let csv_path = dir.join("stress_taylor_green.csv");
+    let mut csv = csv::Writer::from_path(&csv_path).map_err(|e| io_err(&csv_path, e))?;
+    csv.write_record(["cfl", "noise", "outcome", "ke_growth", "error_final"])
+        .map_err(|e| io_err(&csv_path, e))?;
+    println!("stable: no blow-up, kinetic energy never above its start, |error| of max|v| < 10 %");
+    print!("{:>8}", "noise\\cfl");
+    for c in cfls {
+        print!("{c:>11}");
+    }
+    println!();
+    for &noise in noises {
+        print!("{noise:>9}");
+        let mut first_unstable = None;
+        for &cfl in cfls {
+            let case = Case {
+                nx,
+                cfl,
+                noise,
+                maxtime,
+                ..Default::default()
+            };
+            let (outcome, growth, err) = match decay(&case, 20) {
+                Err(_) => ("blow-up", f64::NAN, f64::NAN),
+                Ok(d) => {
+                    let growth = d
+                        .kinetic_energy
+                        .iter()
+                        .fold(0.0f64, |m, k| m.max(k / d.kinetic_energy[0]))
+                        - 1.0;
+                    let err = d.final_error();
+                    let bad = growth > 1e-9 || err.abs() > 0.1 || !err.is_finite();
+                    (if bad { "unbounded" } else { "stable" }, growth, err)
+                }
+            };
+            if outcome != "stable" && first_unstable.is_none() {
+                first_unstable = Some(cfl);
+            }
+            print!("{outcome:>11}");
+            csv.write_record([
+                cfl.to_string(),
+                noise.to_string(),
+                outcome.to_string(),
+                format!("{growth:.3e}"),
+                format!("{err:.3e}"),
+            ])
+            .map_err(|e| io_err(&csv_path, e))?;
+        }
+        match first_unstable {
+            Some(c) => println!("   first unstable CFL: {c}"),
+            None => println!("   stable over the sweep"),
+        }
+    }
+    csv.flush().map_err(|e| io_err(&csv_path, e))?;
+    println!("csv: {}", csv_path.display());
+    Ok(())
+}
+
+fn main() {
+    let cli = Cli::parse();
+    if let Some(n) = cli.threads {
+        if let Err(e) = rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+        {
+            exit_on_error::<()>(
+                "sphdem",
+                Err(DriverError::Usage(format!("--threads {n}: {e}"))),
+            );
+        }
+    }
+    let result = match &cli.command {
+        Command::Validate {
+            case: CaseName::TaylorGreen,
+            nx,
+            dir,
+            bound,
+        } => validate(*nx, dir, *bound).map(|ok| {
+            if !ok {
+                std::process::exit(1)
+            }
+        }),
+        Command::Bench {
+            case: CaseName::TaylorGreen,
+            nx,
+            dir,
+        } => bench(nx, dir),
+        Command::Stress {
+            case: CaseName::TaylorGreen,
+            nx,
+            maxtime,
+            cfl,
+            noise,
+            dir,
+        } => stress(*nx, *maxtime, cfl, noise, dir),
+    };
+    exit_on_error("sphdem", result);
+}
