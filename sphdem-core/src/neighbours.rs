@@ -274,7 +274,7 @@ pub struct Neighbours<'a, P, V: Vector> {
     particles: &'a [P],
     r: V,
     h: f64,
-    support: f64,
+    support2: f64,
 }
 
 impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
@@ -286,7 +286,7 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
             particles,
             r,
             h,
-            support,
+            support2: support * support,
         }
     }
 }
@@ -300,8 +300,10 @@ impl<'a, P: Located<V>, V: Vector> Iterator for Neighbours<'a, P, V> {
             let p = &self.particles[index];
             let dr = self.r - p.position();
             let r2 = dr.norm2();
-            let reach = self.support * self.h.max(p.smoothing_length());
-            if r2 < reach * reach {
+            let hb = p.smoothing_length();
+            // max(h_a, h_b) without f64::max's NaN handling (h is finite and positive)
+            let h = if hb > self.h { hb } else { self.h };
+            if r2 < self.support2 * h * h {
                 return Some(Neighbour {
                     p,
                     index,

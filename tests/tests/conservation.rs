@@ -4,8 +4,8 @@
 use glam::{DVec2, DVec3};
 use sphdem_core::kernel::{CubicSpline, Wendland};
 use sphdem_core::prelude::*;
-use sphdem_core::sph::eos::prb_for_sound_speed;
 use sphdem_core::sph::viscosity::{Monaghan, Morris};
+use sphdem_tests::{lattice, periodic_box};
 
 struct Wendland2d;
 impl Scheme for Wendland2d {
@@ -23,35 +23,9 @@ impl Scheme for Cubic3d {
     const ANTICLUMPING: bool = false;
 }
 
-fn params(ndim: usize, n: usize) -> Params {
-    let psep = 1.0 / n as f64;
-    Params {
-        ndim,
-        rmin: [0.0; 3],
-        rmax: [1.0; 3],
-        periodic: [true; 3],
-        ghost: [0; 6],
-        dens_drop: [0.0; 3],
-        gamma: 7.0,
-        prb: prb_for_sound_speed(10.0, 1000.0, 1000.0, 7.0),
-        refd: 1000.0,
-        dens: 1000.0,
-        spsound: 10.0,
-        viscosity: 0.01,
-        hfac: 1.5,
-        psep,
-        cfl: 0.6,
-        shifting: 0.0,
-        maxtime: 1.0,
-        damptime: 0.0,
-        outstep: 10,
-        restart_every_n_steps: 10,
-    }
-}
-
-/// A lattice with random velocities (zero mean removed) and jittered positions.
-fn particles<V: Vector>(n: usize) -> Vec<Particle<V>> {
-    let psep = 1.0 / n as f64;
+/// A jittered lattice with random velocities, in a periodic box without shifting (whose Taylor
+/// correction is not momentum conserving).
+fn case<V: Vector>(n: usize) -> (Vec<Particle<V>>, Params) {
     let mut s = 7u64;
     let mut rnd = move || {
         s = s
@@ -59,21 +33,18 @@ fn particles<V: Vector>(n: usize) -> Vec<Particle<V>> {
             .wrapping_add(1442695040888963407);
         (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
     };
-    let total = n.pow(V::NDIM as u32);
-    (0..total)
-        .map(|i| {
-            let mut r = V::ZERO;
-            let mut v = V::ZERO;
-            let mut rest = i;
-            for d in 0..V::NDIM {
-                r.set(d, ((rest % n) as f64 + 0.5 + 0.2 * rnd()) * psep);
-                v.set(d, 0.5 * rnd());
-                rest /= n;
-            }
-            let mass = 1000.0 * psep.powi(V::NDIM as i32);
-            Particle::sph(i as u64, r, v, 1000.0, mass, 1.5 * psep)
-        })
-        .collect()
+    let mut random_vector = move || {
+        let mut v = V::ZERO;
+        for d in 0..V::NDIM {
+            v.set(d, rnd());
+        }
+        v
+    };
+    let mut jitter = random_vector.clone();
+    let ps = lattice(n, 1.5, |_| jitter() * 0.2, |_| random_vector() * 0.5);
+    let mut params = periodic_box(V::NDIM, n, 1.5);
+    params.shifting = 0.0;
+    (ps, params)
 }
 
 fn momentum<V: Vector>(ps: &[Particle<V>]) -> V {
@@ -81,8 +52,7 @@ fn momentum<V: Vector>(ps: &[Particle<V>]) -> V {
 }
 
 fn check<S: Scheme>(n: usize, steps: usize) {
-    let params = params(S::V::NDIM, n);
-    let ps = particles::<S::V>(n);
+    let (ps, params) = case::<S::V>(n);
     let scale: f64 = ps.iter().map(|p| p.mass * p.v.norm()).sum();
     let m0 = momentum(&ps);
     let halo = SerialHalo::new(params.boundaries::<S::V>());

@@ -78,7 +78,11 @@ enum Command {
         #[arg(long, default_value_t = 1.0)]
         maxtime: f64,
         /// CFL factors to try
-        #[arg(long, value_delimiter = ',', default_value = "0.3,0.6,0.9,1.2,1.5,2.0")]
+        #[arg(
+            long,
+            value_delimiter = ',',
+            default_value = "0.3,0.6,0.9,1.2,1.5,2,3,4"
+        )]
         cfl: Vec<f64>,
         /// Initial position noise, as fractions of PSEP
         #[arg(long, value_delimiter = ',', default_value = "0,0.05,0.1,0.2,0.3")]
@@ -331,7 +335,10 @@ fn stress(
     let mut csv = csv::Writer::from_path(&csv_path).map_err(|e| io_err(&csv_path, e))?;
     csv.write_record(["cfl", "noise", "outcome", "ke_growth", "error_final"])
         .map_err(|e| io_err(&csv_path, e))?;
-    println!("stable: no blow-up, kinetic energy never above its start, |error| of max|v| < 10 %");
+    println!(
+        "stable: bounded and |error of max|v|| < 10 %; inaccurate: bounded, error above 10 %;\n\
+         unbounded: kinetic energy rose above its start; blow-up: NaN or a particle left the box"
+    );
     print!("{:>8}", "noise\\cfl");
     for c in cfls {
         print!("{c:>11}");
@@ -361,7 +368,7 @@ fn stress(
                     (if bad { "unbounded" } else { "stable" }, growth, err)
                 }
             };
-            if outcome != "stable" && first_unstable.is_none() {
+            if matches!(outcome, "unbounded" | "blow-up") && first_unstable.is_none() {
                 first_unstable = Some(cfl);
             }
             print!("{outcome:>11}");

@@ -26,3 +26,16 @@ pub fn refuse_unsupported_mpi_launch() -> Result<(), DriverError> {
     }
     Ok(())
 }
+
+/// The directory part of a base name must exist (files are never written into a missing one).
+fn require_parent_dir(base: &str) -> Result<(), DriverError> {
+    match std::path::Path::new(base).parent() {
+        Some(dir) if !dir.as_os_str().is_empty() && !dir.is_dir() => {
+            Err(DriverError::Usage(format!(
+                "directory {} of {base:?} does not exist; create it first",
+                dir.display()
+            )))
+        }
+        _ => Ok(()),
+    }
+}

@@ -117,17 +117,7 @@ fn check_names(args: &RunArgs) -> Result<PathBuf, DriverError> {
             args.output
         )));
     }
-    if let Some(dir) = Path::new(&args.output)
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-    {
-        if !dir.is_dir() {
-            return Err(DriverError::Usage(format!(
-                "output directory {} does not exist; create it first",
-                dir.display()
-            )));
-        }
-    }
+    super::require_parent_dir(&args.output)?;
     Ok(input)
 }
 

@@ -14,7 +14,6 @@ use sphdem_io::globals_file::GlobalsFile;
 use sphdem_io::restart::{write_restart, Restart};
 use sphdem_io::{domain_file, naming};
 use std::collections::HashSet;
-use std::path::Path;
 
 /// The arguments every `setup` takes.
 #[derive(clap::Args, Debug, Clone)]
@@ -71,17 +70,7 @@ pub fn write_initial<V: Vector>(
     params.validate()?;
     check_particles(&particles, &params)?;
     let name = &args.name;
-    if let Some(dir) = Path::new(name)
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-    {
-        if !dir.is_dir() {
-            return Err(DriverError::Usage(format!(
-                "directory {} does not exist; create it first",
-                dir.display()
-            )));
-        }
-    }
+    super::require_parent_dir(name)?;
     let restart = naming::restart_vtu(name, 0, 0);
     if restart.exists() && !args.force {
         return Err(DriverError::Usage(format!(

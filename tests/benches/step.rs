@@ -6,8 +6,8 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Through
 use glam::{DVec2, DVec3};
 use sphdem_core::kernel::{CubicSpline, Wendland};
 use sphdem_core::prelude::*;
-use sphdem_core::sph::eos::prb_for_sound_speed;
 use sphdem_core::sph::viscosity::{Monaghan, Morris};
+use sphdem_tests::{lattice, periodic_box};
 
 struct Bench2d;
 impl Scheme for Bench2d {
@@ -28,53 +28,20 @@ impl Scheme for Bench3d {
 
 /// A periodic unit box with n particles per side moving in a Taylor–Green-like field.
 fn case<V: Vector>(n: usize, hfac: f64) -> (Vec<Particle<V>>, Params) {
-    let psep = 1.0 / n as f64;
-    let params = Params {
-        ndim: V::NDIM,
-        rmin: [0.0; 3],
-        rmax: [1.0; 3],
-        periodic: [true; 3],
-        ghost: [0; 6],
-        dens_drop: [0.0; 3],
-        gamma: 7.0,
-        prb: prb_for_sound_speed(10.0, 1000.0, 1000.0, 7.0),
-        refd: 1000.0,
-        dens: 1000.0,
-        spsound: 10.0,
-        viscosity: 0.01,
-        hfac,
-        psep,
-        cfl: 0.6,
-        shifting: 0.5,
-        maxtime: 1.0,
-        damptime: 0.0,
-        outstep: 10,
-        restart_every_n_steps: 10,
-    };
-    let total = n.pow(V::NDIM as u32);
     let tau = 2.0 * std::f64::consts::PI;
-    let ps = (0..total)
-        .map(|i| {
-            let mut r = V::ZERO;
-            let mut rest = i;
-            for d in 0..V::NDIM {
-                r.set(d, ((rest % n) as f64 + 0.5) * psep);
-                rest /= n;
-            }
+    let y = 1 % V::NDIM;
+    let ps = lattice(
+        n,
+        hfac,
+        |_| V::ZERO,
+        |r| {
             let mut v = V::ZERO;
-            v.set(
-                0,
-                -(tau * r.get(0)).cos() * (tau * r.get(1 % V::NDIM)).sin(),
-            );
-            v.set(
-                1 % V::NDIM,
-                (tau * r.get(0)).sin() * (tau * r.get(1 % V::NDIM)).cos(),
-            );
-            let mass = 1000.0 * psep.powi(V::NDIM as i32);
-            Particle::sph(i as u64 + 1, r, v, 1000.0, mass, hfac * psep)
-        })
-        .collect();
-    (ps, params)
+            v.set(0, -(tau * r.get(0)).cos() * (tau * r.get(y)).sin());
+            v.set(y, (tau * r.get(0)).sin() * (tau * r.get(y)).cos());
+            v
+        },
+    );
+    (ps, periodic_box(V::NDIM, n, hfac))
 }
 
 fn bench_scheme<S: Scheme>(c: &mut Criterion, name: &str, sizes: &[usize], hfac: f64) {
