@@ -348,11 +348,13 @@ fn stress(
         print!("{noise:>9}");
         let mut first_unstable = None;
         for &cfl in cfls {
+            // one output: dt ≤ MAXTIME/OUTSTEP never binds, so the CFL factor sets the timestep
             let case = Case {
                 nx,
                 cfl,
                 noise,
                 maxtime,
+                outstep: 1,
                 ..Default::default()
             };
             let (outcome, growth, err) = match decay(&case, 20) {
@@ -364,8 +366,14 @@ fn stress(
                         .fold(0.0f64, |m, k| m.max(k / d.kinetic_energy[0]))
                         - 1.0;
                     let err = d.final_error();
-                    let bad = growth > 1e-9 || err.abs() > 0.1 || !err.is_finite();
-                    (if bad { "unbounded" } else { "stable" }, growth, err)
+                    let outcome = if growth > 1e-9 || !err.is_finite() {
+                        "unbounded"
+                    } else if err.abs() > 0.1 {
+                        "inaccurate"
+                    } else {
+                        "stable"
+                    };
+                    (outcome, growth, err)
                 }
             };
             if matches!(outcome, "unbounded" | "blow-up") && first_unstable.is_none() {

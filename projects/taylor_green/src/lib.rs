@@ -246,7 +246,8 @@ impl Decay {
     }
 }
 
-/// Run `case` in memory up to `case.maxtime`, sampling `samples` times after t = 0.
+/// Run `case` in memory up to `case.maxtime`, sampling `samples` times after t = 0. A run that
+/// needs 100 times the steps its first timestep implies is stopped as a blow-up.
 pub fn decay(case: &Case, samples: usize) -> Result<Decay, sphdem_core::error::SimError> {
     use sphdem_core::diagnostics::summarise;
     use sphdem_core::prelude::{NoHooks, SerialHalo, Simulation};
@@ -272,10 +273,24 @@ pub fn decay(case: &Case, samples: usize) -> Result<Decay, sphdem_core::error::S
         out.exact.push(exact_decay(t, nu));
     };
     record(&sim, &mut out);
+    sim.step(&mut NoHooks)?;
+    // a run whose timestep collapses (the acceleration limit of an unstable run) would never end
+    let max_steps = 100 * (case.maxtime / sim.globals().dt).ceil() as u64;
     for k in 1..=samples {
         let t_sample = case.maxtime * k as f64 / samples as f64;
         while sim.globals().time < t_sample * (1.0 - 1e-12) {
             sim.step(&mut NoHooks)?;
+            if sim.globals().step > max_steps {
+                return Err(sphdem_core::error::SimError::BlowUp {
+                    step: sim.globals().step,
+                    time: sim.globals().time,
+                    tag: 0,
+                    what: format!(
+                        "(any): the timestep collapsed to {:.3e}, 100 times more steps than at the start",
+                        sim.globals().dt
+                    ),
+                });
+            }
         }
         record(&sim, &mut out);
     }
