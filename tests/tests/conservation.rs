@@ -23,25 +23,27 @@ impl Scheme for Cubic3d {
     const ANTICLUMPING: bool = false;
 }
 
+/// Reproducible random vectors with components in [−0.5, 0.5) (a 64-bit LCG from `seed`).
+fn random_vectors<V: Vector>(seed: u64) -> impl FnMut() -> V {
+    let mut s = seed;
+    move || {
+        let mut v = V::ZERO;
+        for d in 0..V::NDIM {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            v.set(d, (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5);
+        }
+        v
+    }
+}
+
 /// A jittered lattice with random velocities, in a periodic box without shifting (whose Taylor
 /// correction is not momentum conserving).
 fn case<V: Vector>(n: usize) -> (Vec<Particle<V>>, Params) {
-    let mut s = 7u64;
-    let mut rnd = move || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    };
-    let mut random_vector = move || {
-        let mut v = V::ZERO;
-        for d in 0..V::NDIM {
-            v.set(d, rnd());
-        }
-        v
-    };
-    let mut jitter = random_vector.clone();
-    let ps = lattice(n, 1.5, |_| jitter() * 0.2, |_| random_vector() * 0.5);
+    let mut jitter = random_vectors::<V>(7);
+    let mut velocity = random_vectors::<V>(11);
+    let ps = lattice(n, 1.5, |_| jitter() * 0.2, |_| velocity() * 0.5);
     let mut params = periodic_box(V::NDIM, n, 1.5);
     params.shifting = 0.0;
     (ps, params)
