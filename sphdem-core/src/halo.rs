@@ -164,11 +164,6 @@ impl<V: Vector> SerialHalo<V> {
         }
     }
 
-    /// The global box.
-    pub fn boundaries(&self) -> &Boundaries<V> {
-        &self.bounds
-    }
-
     /// Number of ghosts currently held.
     pub fn num_ghosts(&self) -> usize {
         self.ghosts.len()

@@ -4,7 +4,11 @@
 //! - start:  r += δ0/2·v̂;  v0 = v;  v, v̂ += δ0/2·f;  ρ += δ0/2·dρ/dt;  t += δ0/2;  zero forces;
 //! - middle: rebuild; P = EOS(ρ); f += pressure + viscosity at the midpoint; δ1 = min of the
 //!   limits; v = v̂ = v0 + (δ0 + δ1)/2·f (×0.98 while t < DAMPTIME);
-//! - end:    r += δ1/2·v̂;  t += δ1/2;  rebuild;  dρ/dt at the end state;  ρ += δ1/2·dρ/dt.
+//! - end:    r += δ1/2·v̂;  t += δ1/2;  rebuild;  dρ/dt at the end state;  ρ += δ1/2·dρ/dt;
+//!   with `PARTICLE_SHIFTING`, the particle shift (its sums come from the same neighbour sweep).
+//!
+//! "Rebuild" refreshes the ghosts and reuses the Verlet lists while no particle has moved more
+//! than half their skin; otherwise it migrates, re-sorts and rebuilds everything.
 //!
 //! So positions follow r_{n+1} = r_n + δ0/2 v_n + δ1/2 v_{n+1} and velocities are kicked once by the
 //! midpoint force. The first step has δ0 = 0. sphBoundary particles drift with their v̂ and are

@@ -33,11 +33,6 @@ pub struct CellGrid<V: Vector> {
 }
 
 impl<V: Vector> CellGrid<V> {
-    /// Number of cells along each axis (1 for axes beyond NDIM).
-    pub fn dims(&self) -> [usize; 3] {
-        self.dims
-    }
-
     /// Lay out cells of side at least `cell_size` over the box [lower, upper].
     pub fn reshape(&mut self, lower: V, upper: V, cell_size: f64) {
         let mut dims = [1usize; 3];
