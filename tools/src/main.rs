@@ -5,7 +5,8 @@
 //! - `sphdem bench taylor_green --nx 25,50,100,200`: run time against error, as a table, a CSV and
 //!   a PNG;
 //! - `sphdem stress taylor_green`: sweep the CFL factor and the initial-position noise and report
-//!   where runs stay stable and bounded.
+//!   where runs stay stable and bounded;
+//! - `sphdem new-project NAME`: copy a project under a new name.
 
 mod font;
 mod plot;
@@ -66,6 +67,18 @@ enum Command {
         /// Directory for the CSV and the plot
         #[arg(long, default_value = "bench")]
         dir: PathBuf,
+    },
+    /// Start a new project by copying one: projects/FROM becomes projects/NAME, with the package,
+    /// library and binaries renamed (seed section 2, "cp taylorGreen/* testProject/")
+    NewProject {
+        /// Name of the new project (a crate name: lower case, digits, underscores)
+        name: String,
+        /// The project to copy
+        #[arg(long, default_value = "taylor_green")]
+        from: String,
+        /// The projects folder
+        #[arg(long, default_value = "projects")]
+        projects: PathBuf,
     },
     /// Sweep the CFL factor and the initial noise; report the stable region
     Stress {
@@ -399,6 +412,70 @@ fn stress(
     Ok(())
 }
 
+/// Copy `projects/from` to `projects/name`, renaming the crate, skipping run outputs.
+fn new_project(name: &str, from: &str, projects: &Path) -> Result<(), DriverError> {
+    let valid = name.chars().next().is_some_and(|c| c.is_ascii_lowercase())
+        && name
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_');
+    if !valid {
+        return Err(DriverError::Usage(format!(
+            "{name:?} is not a valid project name: use lower case letters, digits and underscores, starting with a letter"
+        )));
+    }
+    let (src, dst) = (projects.join(from), projects.join(name));
+    if !src.join("Cargo.toml").is_file() {
+        return Err(DriverError::Usage(format!(
+            "{} is not a project (no Cargo.toml); pass --from with one of the folders in {}",
+            src.display(),
+            projects.display()
+        )));
+    }
+    if dst.exists() {
+        return Err(DriverError::Usage(format!(
+            "{} exists; choose another name",
+            dst.display()
+        )));
+    }
+    let output = |p: &Path| {
+        let ext = p.extension().and_then(|e| e.to_str()).unwrap_or("");
+        matches!(ext, "vtu" | "pvtu" | "pvd" | "dat" | "tmp")
+    };
+    let copy = |rel: &Path| -> Result<(), DriverError> {
+        let (from_path, to_path) = (src.join(rel), dst.join(rel));
+        let text = std::fs::read(&from_path).map_err(|e| io_err(&from_path, e))?;
+        let text = match String::from_utf8(text) {
+            Ok(s) => s.replace(from, name).into_bytes(),
+            Err(e) => e.into_bytes(),
+        };
+        std::fs::write(&to_path, text).map_err(|e| io_err(&to_path, e))?;
+        let perms = std::fs::metadata(&from_path)
+            .map_err(|e| io_err(&from_path, e))?
+            .permissions();
+        std::fs::set_permissions(&to_path, perms).map_err(|e| io_err(&to_path, e))
+    };
+    let mut stack = vec![PathBuf::new()];
+    while let Some(rel) = stack.pop() {
+        make_dir(&dst.join(&rel))?;
+        let dir = src.join(&rel);
+        for entry in std::fs::read_dir(&dir).map_err(|e| io_err(&dir, e))? {
+            let entry = entry.map_err(|e| io_err(&dir, e))?;
+            let rel = rel.join(entry.file_name());
+            if entry.path().is_dir() {
+                stack.push(rel);
+            } else if !output(&rel) {
+                copy(&rel)?;
+            }
+        }
+    }
+    println!(
+        "created {}: edit src/customConstants.rs and src/lib.rs, then `cd {} && cargo build && ./setup NAME && ./run NAME 0 OUT`",
+        dst.display(),
+        dst.display()
+    );
+    Ok(())
+}
+
 fn main() {
     let cli = Cli::parse();
     if let Some(n) = cli.threads {
@@ -428,6 +505,11 @@ fn main() {
             nx,
             dir,
         } => bench(nx, dir),
+        Command::NewProject {
+            name,
+            from,
+            projects,
+        } => new_project(name, from, projects),
         Command::Stress {
             case: CaseName::TaylorGreen,
             nx,
