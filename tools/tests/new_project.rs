@@ -24,14 +24,23 @@ fn copies_and_renames_a_project() {
     assert!(run(&["new-project", "demo"]).status.success());
     let dst = tmp.join("demo");
     let toml = std::fs::read_to_string(dst.join("Cargo.toml")).unwrap();
-    assert!(toml.contains("name = \"demo\"") && toml.contains("name = \"demo-run\""), "{toml}");
+    assert!(
+        toml.contains("name = \"demo\"") && toml.contains("name = \"demo-run\""),
+        "{toml}"
+    );
     let run_rs = std::fs::read_to_string(dst.join("src/bin/run.rs")).unwrap();
     assert!(run_rs.contains("use demo::") && !run_rs.contains("taylor_green"));
-    assert!(!dst.join("out00001_00.vtu").exists(), "run outputs are not copied");
+    assert!(
+        !dst.join("out00001_00.vtu").exists(),
+        "run outputs are not copied"
+    );
     #[cfg(unix)]
     {
         use std::os::unix::fs::PermissionsExt;
-        let mode = std::fs::metadata(dst.join("setup")).unwrap().permissions().mode();
+        let mode = std::fs::metadata(dst.join("setup"))
+            .unwrap()
+            .permissions()
+            .mode();
         assert!(mode & 0o111 != 0, "launcher stays executable");
     }
     let again = run(&["new-project", "demo"]);
