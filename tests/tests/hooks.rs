@@ -72,7 +72,7 @@ fn filters_apply_to_outputs_only() {
 }
 
 /// Poisons particle tag 42 once t > 0.015.
-struct Poison(Hooks);
+struct Poison;
 impl CustomSim<DVec2> for Poison {
     fn after_end(&mut self, data: &mut ParticleData<DVec2>) {
         if data.globals.time > 0.015 {
@@ -107,7 +107,7 @@ fn blow_up_names_step_time_and_tag_and_keeps_the_last_restart() {
     )
     .unwrap();
     let out = base(&dir, "out");
-    let msg = run::<TaylorGreen, _>(&args(&init, &out), |p| Poison(Hooks::new(p)))
+    let msg = run::<TaylorGreen, _>(&args(&init, &out), |_| Poison)
         .unwrap_err()
         .to_string();
     assert!(
