@@ -18,11 +18,11 @@ pub struct Boundaries<V: Vector> {
     pub lower: V,
     /// Upper corner RMAX.
     pub upper: V,
-    /// PERIODIC[d]: the box wraps along axis d.
+    /// `PERIODIC[d]`: the box wraps along axis d.
     pub periodic: [bool; 3],
-    /// GHOST[2d], GHOST[2d+1]: 0 none, 1 free-slip mirror, 2 no-slip mirror, at the lower/upper face.
+    /// `GHOST[2d]`, `GHOST[2d+1]`: 0 none, 1 free-slip mirror, 2 no-slip mirror, at the lower/upper face.
     pub ghost: [u8; 6],
-    /// DENS_DROP[d]: density added to fluid copies arriving from the lower side (subtracted from the upper).
+    /// `DENS_DROP[d]`: density added to fluid copies arriving from the lower side (subtracted from the upper).
     pub dens_drop: [f64; 3],
 }
 

@@ -1,6 +1,6 @@
 //! # The Taylor–Green vortex
 //!
-//! A periodic array of decaying vortices in [0,1]², the seed's template project. The exact
+//! A periodic array of decaying vortices in the unit square, the seed's template project. The exact
 //! solution of the incompressible Navier–Stokes equations is
 //!
 //! u = −V cos(2πx) sin(2πy) e^{−8π²νt},  v = V sin(2πx) cos(2πy) e^{−8π²νt},
