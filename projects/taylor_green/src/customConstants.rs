@@ -16,7 +16,7 @@ pub const START_TIME: f64 = 0.0; // time used if TIME_OVERIDE
 pub const NSTEP_OVERIDE: bool = false; // start from START_NSTEP instead of the restart's step
 pub const START_NSTEP: u64 = 0; // step number used if NSTEP_OVERIDE
 pub const GAMMA: f64 = 7.0; // EOS exponent (the original listed 1.4 but its EOS used 7; GAMMA is honoured)
-pub const HFAC: f64 = 2.0; // h = HFAC * PSEP (the seed's 1.5 gives 2-4 % error even with shifting)
+pub const HFAC: f64 = 2.0; // h = HFAC * PSEP (the seed's 1.5 is 4-7 % off at nx = 50 even with shifting)
 pub const PERIODIC: [bool; NDIM] = [true, true]; // periodic in x and y
 pub const DENS: f64 = 1000.0; // initial density
 pub const REFD: f64 = 1000.0; // reference density of the EOS (REFD < DENS gives a background pressure)
