@@ -241,15 +241,24 @@ pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     let step0 = sim.globals().step;
     let mut progress = Progress::new(sim.globals().time, params.maxtime, step0, args.quiet);
     let every = params.restart_every_n_steps.max(1);
-    while sim.globals().out_step < params.outstep {
+    // Output k is due at anchor + k·interval: anchor = 0 keeps the output times of a run and of its
+    // restarts identical (no drift, bit-identical continuation); TIME_OVERIDE moves the clock, so
+    // the schedule then starts from the overridden time.
+    let anchor = match S::TIME_OVERIDE {
+        Some(t) => t - args.step as f64 * interval,
+        None => 0.0,
+    };
+    let due = |k: u64| anchor + k as f64 * interval;
+    let tolerance = 1e-12 * params.maxtime;
+    while due(sim.globals().out_step) < params.maxtime - tolerance {
         sim.step(hooks)?;
         let g = sim.globals();
-        let next = (g.out_step + 1) as f64 * interval;
-        if g.time >= next * (1.0 - 1e-12) {
+        if g.time >= due(g.out_step + 1) - tolerance {
             sim.data.globals.out_step += 1;
             hooks.calc_output(&mut sim.data);
             let k = sim.globals().out_step;
-            writer.output(&mut sim, hooks, k % every == 0 || k == params.outstep)?;
+            let last = due(k) >= params.maxtime - tolerance;
+            writer.output(&mut sim, hooks, k % every == 0 || last)?;
         }
         progress.update(sim.globals().time, sim.globals().step);
     }
