@@ -235,7 +235,7 @@ impl<V: Vector> ParticleData<V> {
             self.halo.sync_ghosts(&mut self.particles);
             Ok(())
         } else {
-            self.rebuild()
+            self.rebuild_checked()
         }
     }
 
@@ -245,6 +245,11 @@ impl<V: Vector> ParticleData<V> {
     /// the faces, and build the Verlet lists with radius support·h_max·1.2.
     pub fn rebuild(&mut self) -> Result<(), SimError> {
         self.check_finite()?;
+        self.rebuild_checked()
+    }
+
+    /// [`ParticleData::rebuild`] once the particles are known to be finite.
+    fn rebuild_checked(&mut self) -> Result<(), SimError> {
         let (step, time) = (self.globals.step, self.globals.time);
         self.particles.truncate(self.n_local);
         self.halo.migrate(&mut self.particles, step, time)?;

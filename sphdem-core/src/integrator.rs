@@ -217,6 +217,10 @@ impl<S: Scheme> Simulation<S> {
                     p.r += dr;
                 }
             });
+        if S::PARTICLE_SHIFTING {
+            // hooks after the step see ghosts at their owners' shifted positions
+            self.data.sync_ghosts();
+        }
         self.data.globals.step += 1;
         self.data.globals.timers.continuity += t0.elapsed().as_secs_f64();
         Ok(())
