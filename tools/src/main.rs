@@ -198,38 +198,35 @@ fn validate(nx: usize, dir: &Path, bound: f64) -> Result<bool, DriverError> {
         log_x: false,
         log_y: true,
         series: vec![
-            Series {
-                label: "sphdem max|v|".into(),
-                points: t.iter().zip(&v).map(|(t, v)| (*t, v / v0)).collect(),
-                colour: PALETTE[0],
-                markers: false,
-            },
-            Series {
-                label: "exact exp(-8 pi2 nu t)".into(),
-                points: t.iter().map(|t| (*t, exact_decay(*t, nu))).collect(),
-                colour: PALETTE[1],
-                markers: false,
-            },
-            Series {
-                label: "sphdem KE".into(),
-                points: t.iter().zip(&ke).map(|(t, k)| (*t, k / ke[0])).collect(),
-                colour: PALETTE[2],
-                markers: false,
-            },
-            Series {
-                label: "exact KE".into(),
-                points: t
-                    .iter()
+            Series::line(
+                "sphdem max|v|",
+                t.iter().zip(&v).map(|(t, v)| (*t, v / v0)).collect(),
+                PALETTE[0],
+            ),
+            Series::line(
+                "exact exp(-8 pi2 nu t)",
+                t.iter().map(|t| (*t, exact_decay(*t, nu))).collect(),
+                PALETTE[1],
+            ),
+            Series::line(
+                "sphdem KE",
+                t.iter().zip(&ke).map(|(t, k)| (*t, k / ke[0])).collect(),
+                PALETTE[2],
+            ),
+            Series::line(
+                "exact KE",
+                t.iter()
                     .map(|t| (*t, exact_decay(*t, nu).powi(2)))
                     .collect(),
-                colour: PALETTE[3],
-                markers: false,
-            },
+                PALETTE[3],
+            ),
         ],
     }
     .write(&png)
     .map_err(|e| io_err(&png, e))?;
     println!("  plot: {}", png.display());
+    let snapshot = particle_snapshot(&out, report.last_output, &dir, nx)?;
+    println!("  particles at the end: {}", snapshot.display());
     let ok = err[last].abs() <= bound;
     println!(
         "  {} (bound {:.1} %)",
@@ -237,6 +234,44 @@ fn validate(nx: usize, dir: &Path, bound: f64) -> Result<bool, DriverError> {
         100.0 * bound
     );
     Ok(ok)
+}
+
+/// A picture of the particles of output `k` of run `out`, coloured by |v|.
+fn particle_snapshot(out: &str, k: u64, dir: &Path, nx: usize) -> Result<PathBuf, DriverError> {
+    let vtu = sphdem_io::vtk::Vtu::read(&naming::output_vtu(out, k, 0))?;
+    let r = vtu
+        .points
+        .as_ref()
+        .map(|p| p.values.to_f64())
+        .unwrap_or_default();
+    let v = vtu
+        .point_array("v")
+        .map(|a| a.values.to_f64())
+        .unwrap_or_default();
+    let speed: Vec<f64> = v
+        .chunks(3)
+        .map(|c| (c[0] * c[0] + c[1] * c[1]).sqrt())
+        .collect();
+    let top = speed.iter().fold(1e-300f64, |m, s| m.max(*s));
+    let png = dir.join("taylor_green_particles.png");
+    Plot {
+        title: format!("particles at the end nx {nx}, colour |v| / max|v|"),
+        x_label: "x".into(),
+        y_label: "y".into(),
+        log_x: false,
+        log_y: false,
+        series: vec![Series {
+            label: "particles".into(),
+            points: r.chunks(3).map(|c| (c[0], c[1])).collect(),
+            colour: PALETTE[0],
+            markers: true,
+            line: false,
+            point_colours: speed.iter().map(|s| plot::colour_map(s / top)).collect(),
+        }],
+    }
+    .write(&png)
+    .map_err(|e| io_err(&png, e))?;
+    Ok(png)
 }
 
 /// Least-squares slope of log|e| against log nx: the observed order of convergence.
@@ -328,6 +363,8 @@ fn bench(nx: &[usize], dir: &Path) -> Result<(), DriverError> {
             points,
             colour: PALETTE[0],
             markers: true,
+            line: true,
+            point_colours: Vec::new(),
         }],
     }
     .write(&png)

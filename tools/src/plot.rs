@@ -13,6 +13,37 @@ pub struct Series {
     pub colour: [u8; 3],
     /// Draw markers at the points instead of only a line.
     pub markers: bool,
+    /// Join the points with a line.
+    pub line: bool,
+    /// A colour per point (markers only); empty: every point in `colour`.
+    pub point_colours: Vec<[u8; 3]>,
+}
+
+impl Series {
+    /// A line through `points`.
+    pub fn line(label: &str, points: Vec<(f64, f64)>, colour: [u8; 3]) -> Self {
+        Series {
+            label: label.into(),
+            points,
+            colour,
+            markers: false,
+            line: true,
+            point_colours: Vec::new(),
+        }
+    }
+}
+
+/// A blue–green–yellow colour for `t` in [0, 1].
+pub fn colour_map(t: f64) -> [u8; 3] {
+    let stops = [
+        [68.0, 1.0, 84.0],
+        [33.0, 145.0, 140.0],
+        [253.0, 231.0, 37.0],
+    ];
+    let t = t.clamp(0.0, 1.0) * 2.0;
+    let (i, f) = ((t.floor() as usize).min(1), t - t.floor().min(1.0));
+    let c = |k: usize| (stops[i][k] + f * (stops[i + 1][k] - stops[i][k])) as u8;
+    [c(0), c(1), c(2)]
 }
 
 /// A figure with one set of axes.
@@ -206,7 +237,7 @@ impl Plot {
         cv.text(10, top as i64 - 24, &self.y_label, black);
         for (k, s) in self.series.iter().enumerate() {
             let mut prev: Option<(f64, f64)> = None;
-            for &(x, y) in &s.points {
+            for (i, &(x, y)) in s.points.iter().enumerate() {
                 if !(x.is_finite() && y.is_finite())
                     || (self.log_x && x <= 0.0)
                     || (self.log_y && y <= 0.0)
@@ -215,11 +246,12 @@ impl Plot {
                     continue;
                 }
                 let p = (sx(x), sy(y));
-                if let Some(q) = prev {
+                if let (true, Some(q)) = (s.line, prev) {
                     cv.line(q, p, s.colour);
                 }
                 if s.markers {
-                    cv.dot(p.0 as i64, p.1 as i64, s.colour, 4);
+                    let c = s.point_colours.get(i).copied().unwrap_or(s.colour);
+                    cv.dot(p.0 as i64, p.1 as i64, c, if s.line { 4 } else { 1 });
                 }
                 prev = Some(p);
             }
