@@ -4,6 +4,7 @@
 use crate::IoError;
 use sphdem_core::diagnostics::Summary;
 use sphdem_core::globals::Globals;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// The column names, in order.
@@ -39,25 +40,26 @@ pub const COLUMNS: [&str; 29] = [
     "custom8",
 ];
 
-/// A Globals file being written: all lines are kept and the file is rewritten atomically.
+/// A Globals file being written. The header is written atomically (temporary name, rename) when
+/// the file is created; each output then appends one line with a single write, so a long run
+/// costs O(outputs) and a crash can at most leave a partial last line, which [`read_table`] skips.
 pub struct GlobalsFile {
     path: PathBuf,
-    text: String,
 }
 
 impl GlobalsFile {
-    /// Start a new file at `path` (written at the first [`GlobalsFile::append`]).
-    pub fn create(path: &Path) -> Self {
+    /// Start a new file at `path` holding the header line (replacing any earlier file).
+    pub fn create(path: &Path) -> Result<Self, IoError> {
         let mut text = String::from("# ");
         text.push_str(&COLUMNS.join(" "));
         text.push('\n');
-        GlobalsFile {
+        crate::atomic::write_atomic(path, text.as_bytes())?;
+        Ok(GlobalsFile {
             path: path.to_path_buf(),
-            text,
-        }
+        })
     }
 
-    /// Append the line of one output and rewrite the file.
+    /// Append the line of one output.
     pub fn append(&mut self, g: &Globals, s: &Summary) -> Result<(), IoError> {
         let t = &g.timers;
         let mut values = vec![
@@ -83,10 +85,19 @@ impl GlobalsFile {
             t.io,
         ];
         values.extend_from_slice(&g.custom);
-        let line: Vec<String> = values.iter().map(|v| format!("{v:.12e}")).collect();
-        self.text.push_str(&line.join(" "));
-        self.text.push('\n');
-        crate::atomic::write_atomic(&self.path, self.text.as_bytes())
+        let mut line: String = values
+            .iter()
+            .map(|v| format!("{v:.12e}"))
+            .collect::<Vec<_>>()
+            .join(" ");
+        line.push('\n');
+        let err = |e: std::io::Error| IoError::new(&self.path, format!("cannot append: {e}"));
+        let mut f = std::fs::OpenOptions::new()
+            .append(true)
+            .open(&self.path)
+            .map_err(err)?;
+        f.write_all(line.as_bytes()).map_err(err)?;
+        f.sync_data().map_err(err)
     }
 }
 
@@ -118,7 +129,12 @@ pub fn read_table(path: &Path) -> Result<Table, IoError> {
         .ok_or_else(|| IoError::new(path, "first line must name the columns after '#'"))?;
     let columns: Vec<String> = header.split_whitespace().map(String::from).collect();
     let mut rows = Vec::new();
+    let complete = text.ends_with('\n');
+    let count = text.lines().count() - 1;
     for (i, l) in lines.enumerate() {
+        if i + 1 == count && !complete {
+            break; // a line cut short by a crash
+        }
         let row: Result<Vec<f64>, _> = l.split_whitespace().map(str::parse).collect();
         match row {
             Ok(r) if r.len() == columns.len() => rows.push(r),
@@ -131,4 +147,42 @@ pub fn read_table(path: &Path) -> Result<Table, IoError> {
         }
     }
     Ok(Table { columns, rows })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Write;
+
+    #[test]
+    fn appended_lines_read_back_and_a_cut_last_line_is_skipped() {
+        let path = std::env::temp_dir().join(format!("sphdem-globals-{}.dat", std::process::id()));
+        let mut file = GlobalsFile::create(&path).unwrap();
+        let mut g = Globals::default();
+        let s = Summary {
+            kinetic_energy: 2.5,
+            ..Default::default()
+        };
+        for k in 0..3 {
+            g.out_step = k;
+            g.time = 0.1 * k as f64;
+            file.append(&g, &s).unwrap();
+        }
+        let table = read_table(&path).unwrap();
+        assert_eq!(table.rows.len(), 3);
+        assert_eq!(table.column("outstep").unwrap(), vec![0.0, 1.0, 2.0]);
+        assert_eq!(table.column("kinetic_energy").unwrap(), vec![2.5; 3]);
+        // a crash in the middle of a line
+        let mut f = std::fs::OpenOptions::new()
+            .append(true)
+            .open(&path)
+            .unwrap();
+        f.write_all(b"3.0 0.3 1.5e").unwrap();
+        assert_eq!(read_table(&path).unwrap().rows.len(), 3);
+        // a complete but malformed line is an error naming the line
+        f.write_all(b"\n").unwrap();
+        let err = read_table(&path).unwrap_err().to_string();
+        assert!(err.contains("line 5"), "{err}");
+        std::fs::remove_file(&path).unwrap();
+    }
 }

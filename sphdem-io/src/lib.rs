@@ -7,7 +7,8 @@
 //! - `BDomainNN.dat`: the extent of each rank's sub-domain and its neighbours;
 //! - `B.pvd`: the whole output series for ParaView.
 //!
-//! Every file is written to a temporary name and renamed, so a crash never leaves a truncated file.
+//! Every file is written to a temporary name and renamed, so a crash never leaves a truncated file;
+//! the Globals file is appended one line per output with a single write (readers skip a cut line).
 //! This crate knows nothing of MPI or of the integrator.
 
 pub mod atomic;

@@ -232,7 +232,7 @@ pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     let mut writer = Writer {
         base: args.output.clone(),
         base64: args.base64,
-        globals: GlobalsFile::create(&naming::globals(&args.output, 0)),
+        globals: GlobalsFile::create(&naming::globals(&args.output, 0))?,
         series: Vec::new(),
     };
     hooks.calc_output(&mut sim.data);

@@ -101,7 +101,7 @@ pub fn write_initial<V: Vector>(
             globals: globals.clone(),
         },
     )?;
-    GlobalsFile::create(&naming::globals(name, 0)).append(&globals, &summarise(&data))?;
+    GlobalsFile::create(&naming::globals(name, 0))?.append(&globals, &summarise(&data))?;
     domain_file::write_domain(
         &naming::domain(name, 0),
         0,
