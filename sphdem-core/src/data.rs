@@ -263,6 +263,13 @@ impl<V: Vector> ParticleData<V> {
         self.skin = 0.2 * self.support * hmax;
         let reach = self.support * hmax + self.skin;
         let (lower, upper) = self.halo.sub_domain();
+        if let Some(d) = (0..V::NDIM).find(|&d| reach >= upper.get(d) - lower.get(d)) {
+            return Err(SimError::Config(format!(
+                "the kernel support plus skin ({reach:.4e}) is not smaller than the domain along axis \
+                 {d} ({:.4e}); use more particles or a smaller HFAC",
+                upper.get(d) - lower.get(d)
+            )));
+        }
         let pad = V::from_slice(&[reach; 3]);
         self.grid.reshape(lower - pad, upper + pad, reach);
 

@@ -127,3 +127,18 @@ fn bad_parameters_are_named() {
     assert!(msg.contains("MAXTIME = -1"), "{msg}");
     assert!(snapshot(&dir).is_empty());
 }
+
+#[test]
+fn a_kernel_wider_than_the_box_is_refused() {
+    let dir = fresh_dir("tiny");
+    let case = Case { nx: 4, ..small() };
+    let init = base(&dir, "tg");
+    setup(&init, &case).unwrap();
+    let msg = run_tg(&init, 0, &base(&dir, "out"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        msg.contains("kernel support") && msg.contains("more particles"),
+        "{msg}"
+    );
+}
