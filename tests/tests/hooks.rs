@@ -9,20 +9,8 @@ use sphdem_core::prelude::*;
 use sphdem_io::naming;
 use sphdem_io::restart::read_restart;
 use sphdem_io::vtk::Vtu;
-use sphdem_mpi::driver::{run, RunArgs};
+use sphdem_mpi::driver::run;
 use taylor_green::{Case, Hooks, TaylorGreen};
-
-fn args(input: &str, output: &str) -> RunArgs {
-    RunArgs {
-        input: input.into(),
-        step: 0,
-        output: output.into(),
-        maxtime: None,
-        overwrite: false,
-        quiet: true,
-        base64: false,
-    }
-}
 
 /// Outputs show positions shifted by (10, 0) and velocities doubled; the state is untouched.
 struct Filters(Hooks);
@@ -52,8 +40,8 @@ fn filters_apply_to_outputs_only() {
     let init = base(&dir, "tg");
     setup(&init, &case).unwrap();
     let (plain, filtered) = (base(&dir, "plain"), base(&dir, "filtered"));
-    run::<TaylorGreen, _>(&args(&init, &plain), Hooks::new).unwrap();
-    run::<TaylorGreen, _>(&args(&init, &filtered), |p| Filters(Hooks::new(p))).unwrap();
+    run::<TaylorGreen, _>(&run_args(&init, 0, &plain), Hooks::new).unwrap();
+    run::<TaylorGreen, _>(&run_args(&init, 0, &filtered), |p| Filters(Hooks::new(p))).unwrap();
     let a = Vtu::read(&naming::output_vtu(&plain, 2, 0)).unwrap();
     let b = Vtu::read(&naming::output_vtu(&filtered, 2, 0)).unwrap();
     let pa = a.points.as_ref().unwrap().values.to_f64();
@@ -107,7 +95,7 @@ fn blow_up_names_step_time_and_tag_and_keeps_the_last_restart() {
     )
     .unwrap();
     let out = base(&dir, "out");
-    let msg = run::<TaylorGreen, _>(&args(&init, &out), |_| Poison)
+    let msg = run::<TaylorGreen, _>(&run_args(&init, 0, &out), |_| Poison)
         .unwrap_err()
         .to_string();
     assert!(

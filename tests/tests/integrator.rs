@@ -9,7 +9,7 @@ use glam::DVec2;
 use sphdem_core::prelude::*;
 use sphdem_io::naming;
 use sphdem_io::restart::read_restart;
-use sphdem_mpi::driver::{run, RunArgs};
+use sphdem_mpi::driver::run;
 use taylor_green::{Case, Hooks, TaylorGreen};
 
 #[test]
@@ -78,16 +78,7 @@ fn time_and_step_overrides_replace_the_restart_values() {
     let init = base(&dir, "tg");
     setup(&init, &case).unwrap();
     let out = base(&dir, "out");
-    let args = RunArgs {
-        input: init,
-        step: 0,
-        output: out.clone(),
-        maxtime: None,
-        overwrite: false,
-        quiet: true,
-        base64: false,
-    };
-    let report = run::<Overridden, _>(&args, Hooks::new).unwrap();
+    let report = run::<Overridden, _>(&run_args(&init, 0, &out), Hooks::new).unwrap();
     assert!(
         report.time >= 5.02 - 1e-9 && report.time < 5.05,
         "{}",

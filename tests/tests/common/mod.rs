@@ -37,14 +37,22 @@ pub fn run_tg_with(
 ) -> Result<RunReport, DriverError> {
     let args = RunArgs {
         base64,
+        ..run_args(input, step, output)
+    };
+    run::<TaylorGreen, _>(&args, Hooks::new)
+}
+
+/// The arguments of a quiet `run input step output` with every option at its default.
+pub fn run_args(input: &str, step: u64, output: &str) -> RunArgs {
+    RunArgs {
         input: input.to_string(),
         step,
         output: output.to_string(),
         maxtime: None,
         overwrite: false,
         quiet: true,
-    };
-    run::<TaylorGreen, _>(&args, Hooks::new)
+        base64: false,
+    }
 }
 
 /// A path inside `dir` as a base name string.
