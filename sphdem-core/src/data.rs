@@ -10,6 +10,7 @@ use crate::neighbours::{CellGrid, Located, Neighbours, VerletLists};
 use crate::particle::Particle;
 use crate::vector::Vector;
 use rayon::prelude::*;
+use std::time::Instant;
 
 /// All particles of this rank, their neighbour structure and the global variables.
 pub struct ParticleData<V: Vector> {
@@ -116,7 +117,7 @@ impl<V: Vector> ParticleData<V> {
             .par_iter_mut()
             .filter(|p| filter(p))
             .for_each(|p| f(p, g));
-        self.halo.sync_ghosts(&mut self.particles);
+        self.timed_sync();
     }
 
     /// Apply `f` to every local particle accepted by `filter`, with an iterator over its
@@ -168,7 +169,7 @@ impl<V: Vector> ParticleData<V> {
         });
         self.particles[..self.n_local].swap_with_slice(&mut out);
         self.scratch = out;
-        self.halo.sync_ghosts(&mut self.particles);
+        self.timed_sync();
     }
 
     /// Compute `out[i] = f(i, particle i, its neighbours)` for every local particle, in parallel.
@@ -196,16 +197,17 @@ impl<V: Vector> ParticleData<V> {
 
     /// Refresh every ghost from its owner (positions included).
     pub fn sync_ghosts(&mut self) {
-        self.halo.sync_ghosts(&mut self.particles);
+        self.timed_sync();
     }
 
-    /// The first local particle whose state is NaN or infinite, as a blow-up error.
+    /// The first local particle whose state is NaN or infinite, as a blow-up error. Collective:
+    /// when another rank found one, this rank stops too, with [`SimError::OtherRank`].
     pub fn check_finite(&self) -> Result<(), SimError> {
         let bad = self.particles[..self.n_local].par_iter().find_first(|p| {
             !(p.r.is_finite() && p.v.is_finite() && p.f.is_finite() && p.dens.is_finite())
                 || p.dens <= 0.0
         });
-        match bad {
+        let local = match bad {
             None => Ok(()),
             Some(p) => Err(SimError::BlowUp {
                 step: self.globals.step,
@@ -216,7 +218,15 @@ impl<V: Vector> ParticleData<V> {
                     p.r, p.v, p.dens
                 ),
             }),
-        }
+        };
+        self.halo.agree(local)
+    }
+
+    /// Refresh the ghosts from their owners through the halo, timed.
+    fn timed_sync(&mut self) {
+        let t0 = Instant::now();
+        self.halo.sync_ghosts(&mut self.particles);
+        self.globals.timers.halo += t0.elapsed().as_secs_f64();
     }
 
     /// Bring the neighbour structure up to date with the particles' positions: if no particle
@@ -232,7 +242,7 @@ impl<V: Vector> ParticleData<V> {
             .sqrt();
         let moved = -self.halo.min_all(-moved);
         if self.r_build.len() == self.n_local && 2.0 * moved < self.skin {
-            self.halo.sync_ghosts(&mut self.particles);
+            self.timed_sync();
             Ok(())
         } else {
             self.rebuild_checked()
@@ -252,7 +262,10 @@ impl<V: Vector> ParticleData<V> {
     fn rebuild_checked(&mut self) -> Result<(), SimError> {
         let (step, time) = (self.globals.step, self.globals.time);
         self.particles.truncate(self.n_local);
-        self.halo.migrate(&mut self.particles, step, time)?;
+        let t0 = Instant::now();
+        let migrated = self.halo.migrate(&mut self.particles, step, time);
+        self.globals.timers.halo += t0.elapsed().as_secs_f64();
+        migrated?;
         self.n_local = self.particles.len();
         let hmax_local = self
             .particles
@@ -263,13 +276,24 @@ impl<V: Vector> ParticleData<V> {
         self.skin = 0.2 * self.support * hmax;
         let reach = self.support * hmax + self.skin;
         let (lower, upper) = self.halo.sub_domain();
-        if let Some(d) = (0..V::NDIM).find(|&d| reach >= upper.get(d) - lower.get(d)) {
-            return Err(SimError::Config(format!(
-                "the kernel support plus skin ({reach:.4e}) is not smaller than the domain along axis \
-                 {d} ({:.4e}); use more particles or a smaller HFAC",
-                upper.get(d) - lower.get(d)
-            )));
-        }
+        // Ghosts come from the face neighbours only, so a sub-domain must be wider than the reach.
+        let narrow = (0..V::NDIM).find(|&d| reach >= upper.get(d) - lower.get(d));
+        let fits = match narrow {
+            None => Ok(()),
+            Some(d) => {
+                let width = upper.get(d) - lower.get(d);
+                let hint = if self.halo.size() > 1 {
+                    "use fewer ranks along that axis (--split), more particles or a smaller HFAC"
+                } else {
+                    "use more particles or a smaller HFAC"
+                };
+                Err(SimError::Config(format!(
+                    "the kernel support plus skin ({reach:.4e}) is not smaller than the sub-domain \
+                     along axis {d} ({width:.4e}); {hint}"
+                )))
+            }
+        };
+        self.halo.agree(fits)?;
         let pad = V::from_slice(&[reach; 3]);
         self.grid.reshape(lower - pad, upper + pad, reach);
 
@@ -286,7 +310,9 @@ impl<V: Vector> ParticleData<V> {
         );
         std::mem::swap(&mut self.particles, &mut self.scratch);
 
+        let t0 = Instant::now();
         self.halo.make_ghosts(&mut self.particles, reach);
+        self.globals.timers.halo += t0.elapsed().as_secs_f64();
         let ps = &self.particles;
         self.grid.fill(ps.len(), |i| (ps[i].r, ps[i].h));
         self.lists

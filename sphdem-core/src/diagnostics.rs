@@ -27,44 +27,107 @@ pub struct Summary {
     pub n_sph: u64,
 }
 
-/// Compute the [`Summary`] of the local particles and reduce it over ranks.
-pub fn summarise<V: Vector>(data: &ParticleData<V>) -> Summary {
-    // sums: ke, mom[3], n_sph, Σρ, Σρ², n ; extremes via min_all
-    let mut sums = [0.0f64; 8];
-    let mut max_v: f64 = 0.0;
-    let mut dmin = f64::INFINITY;
-    let mut dmax = f64::NEG_INFINITY;
+/// The [`Summary`] of this rank's own particles (no communication).
+pub fn summarise_local<V: Vector>(data: &ParticleData<V>) -> Summary {
+    let mut s = Summary {
+        dens_min: f64::INFINITY,
+        dens_max: f64::NEG_INFINITY,
+        ..Default::default()
+    };
+    let mut dens_sq = 0.0;
     for p in data.locals() {
-        sums[7] += 1.0;
+        s.n += 1;
         if p.iam != Kind::Sph {
             continue;
         }
         let v2 = p.v.norm2();
-        sums[0] += 0.5 * p.mass * v2;
-        let m = p.v.to_xyz();
-        for d in 0..3 {
-            sums[1 + d] += p.mass * m[d];
+        s.kinetic_energy += 0.5 * p.mass * v2;
+        for (m, v) in s.momentum.iter_mut().zip(p.v.to_xyz()) {
+            *m += p.mass * v;
         }
-        sums[4] += 1.0;
-        sums[5] += p.dens;
-        sums[6] += p.dens * p.dens;
-        max_v = max_v.max(v2.sqrt());
-        dmin = dmin.min(p.dens);
-        dmax = dmax.max(p.dens);
+        s.n_sph += 1;
+        s.dens_mean += p.dens;
+        dens_sq += p.dens * p.dens;
+        s.max_v = s.max_v.max(v2.sqrt());
+        s.dens_min = s.dens_min.min(p.dens);
+        s.dens_max = s.dens_max.max(p.dens);
     }
+    // the sums become mean and variance
+    let n = (s.n_sph as f64).max(1.0);
+    s.dens_mean /= n;
+    s.dens_var = (dens_sq / n - s.dens_mean * s.dens_mean).max(0.0);
+    s
+}
+
+/// The [`Summary`] of all particles on all ranks (collective: every rank must call it).
+pub fn summarise<V: Vector>(data: &ParticleData<V>) -> Summary {
+    let local = summarise_local(data);
     let halo = data.halo();
+    let n_sph = local.n_sph as f64;
+    let mut sums = [
+        local.kinetic_energy,
+        local.momentum[0],
+        local.momentum[1],
+        local.momentum[2],
+        n_sph,
+        local.dens_mean * n_sph,
+        (local.dens_var + local.dens_mean * local.dens_mean) * n_sph,
+        local.n as f64,
+    ];
     halo.sum_all(&mut sums);
-    let n_sph = sums[4].max(1.0);
-    let mean = sums[5] / n_sph;
+    let n_all = sums[4].max(1.0);
+    let mean = sums[5] / n_all;
     Summary {
         kinetic_energy: sums[0],
         momentum: [sums[1], sums[2], sums[3]],
-        max_v: -halo.min_all(-max_v),
+        max_v: -halo.min_all(-local.max_v),
         dens_mean: mean,
-        dens_var: (sums[6] / n_sph - mean * mean).max(0.0),
-        dens_min: halo.min_all(dmin),
-        dens_max: -halo.min_all(-dmax),
+        dens_var: (sums[6] / n_all - mean * mean).max(0.0),
+        dens_min: halo.min_all(local.dens_min),
+        dens_max: -halo.min_all(-local.dens_max),
         n: sums[7] as u64,
         n_sph: sums[4] as u64,
     }
+}
+
+/// The largest differences between two sets of the same particles, matched by tag.
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+pub struct Deviation {
+    /// max |r_a − r_b|.
+    pub position: f64,
+    /// max |v_a − v_b|.
+    pub velocity: f64,
+    /// max |ρ_a − ρ_b|.
+    pub density: f64,
+}
+
+/// Compare two states of the same particles (e.g. one run on different numbers of ranks, or
+/// continued from a restart): the [`Deviation`] over all tags, or the first tag found in one set
+/// only (a particle lost or duplicated).
+pub fn compare_by_tag<V: Vector>(
+    a: &[crate::particle::Particle<V>],
+    b: &[crate::particle::Particle<V>],
+) -> Result<Deviation, String> {
+    let sorted = |ps: &[crate::particle::Particle<V>]| {
+        let mut ps = ps.to_vec();
+        ps.sort_by_key(|p| p.tag);
+        ps
+    };
+    let (a, b) = (sorted(a), sorted(b));
+    let mut dev = Deviation::default();
+    for (i, (pa, pb)) in a.iter().zip(&b).enumerate() {
+        if pa.tag != pb.tag || (i > 0 && a[i - 1].tag == pa.tag) {
+            return Err(format!(
+                "tag {} is not in both sets once",
+                pa.tag.min(pb.tag)
+            ));
+        }
+        dev.position = dev.position.max((pa.r - pb.r).norm());
+        dev.velocity = dev.velocity.max((pa.v - pb.v).norm());
+        dev.density = dev.density.max((pa.dens - pb.dens).abs());
+    }
+    if a.len() != b.len() {
+        return Err(format!("{} particles against {}", a.len(), b.len()));
+    }
+    Ok(dev)
 }

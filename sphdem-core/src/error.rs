@@ -18,6 +18,8 @@ pub enum SimError {
     },
     /// The parameters cannot describe a valid simulation.
     Config(String),
+    /// Another MPI rank stopped the run; that rank reports why.
+    OtherRank,
 }
 
 impl fmt::Display for SimError {
@@ -34,6 +36,10 @@ impl fmt::Display for SimError {
                  reduce the timestep (CFL factor) or check the initial state"
             ),
             SimError::Config(msg) => write!(f, "invalid parameters: {msg}"),
+            SimError::OtherRank => write!(
+                f,
+                "stopped because another MPI rank failed (it reports why)"
+            ),
         }
     }
 }

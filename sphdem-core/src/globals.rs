@@ -11,6 +11,9 @@ pub struct Timers {
     pub force: f64,
     /// Continuity equation.
     pub continuity: f64,
+    /// Halo operations (migration, ghost creation and synchronisation), waiting for other ranks
+    /// included; part of `rebuild`, `force` and `continuity`.
+    pub halo: f64,
     /// Writing files.
     pub io: f64,
 }

@@ -145,6 +145,17 @@ pub trait Halo<V: Vector>: Send + Sync {
     fn min_all(&self, x: f64) -> f64;
     /// Global sums over ranks, element by element, in place.
     fn sum_all(&self, xs: &mut [f64]);
+    /// Make a check collective: every rank gets its own error, and a rank whose check passed
+    /// gets [`SimError::OtherRank`] when any other rank's failed (so no rank waits forever in
+    /// the next exchange).
+    fn agree(&self, local: Result<(), SimError>) -> Result<(), SimError> {
+        let ok = if local.is_ok() { 1.0 } else { 0.0 };
+        if self.min_all(ok) < 1.0 {
+            local.and(Err(SimError::OtherRank))
+        } else {
+            local
+        }
+    }
 }
 
 /// The halo of a single process: periodic and mirror images of its own particles.

@@ -1,5 +1,6 @@
 //! The Globals file `BGlobalsNN.dat` (seed section 5): space-separated, one line per output, the
-//! first line names the columns. Rank 0 holds the totals over ranks.
+//! first line names the columns. Rank 0 holds the totals over ranks; every other rank
+//! its own particles' values (so load balance can be read off the files).
 
 use crate::IoError;
 use sphdem_core::diagnostics::Summary;
@@ -8,7 +9,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// The column names, in order.
-pub const COLUMNS: [&str; 29] = [
+pub const COLUMNS: [&str; 30] = [
     "outstep",
     "time",
     "step",
@@ -29,6 +30,7 @@ pub const COLUMNS: [&str; 29] = [
     "wt_force",
     "wt_continuity",
     "wt_io",
+    "wt_halo",
     "custom0",
     "custom1",
     "custom2",
@@ -83,6 +85,7 @@ impl GlobalsFile {
             t.force,
             t.continuity,
             t.io,
+            t.halo,
         ];
         values.extend_from_slice(&g.custom);
         let mut line: String = values

@@ -19,6 +19,8 @@ pub struct Restart<V: Vector> {
     pub params: Params,
     /// Time, step, timestep, output number.
     pub globals: Globals,
+    /// How many rank files (`_NN`) make up this output.
+    pub pieces: u64,
 }
 
 type VecField<V> = (&'static str, fn(&Particle<V>) -> V, fn(&mut Particle<V>, V));
@@ -70,6 +72,7 @@ pub fn write_restart<V: Vector>(path: &Path, r: &Restart<V>) -> Result<(), IoErr
     field.push(Array::new("DT", 1, Values::F64(vec![g.dt])));
     field.push(Array::new("OUTPUT", 1, Values::U64(vec![g.out_step])));
     field.push(Array::new("CUSTOM", 9, Values::F64(g.custom.to_vec())));
+    field.push(Array::new("PIECES", 1, Values::U64(vec![r.pieces])));
     let mut point_data = vec![
         Array::new("tag", 1, Values::U64(ps.iter().map(|p| p.tag).collect())),
         Array::new(
@@ -200,5 +203,54 @@ pub fn read_restart<V: Vector>(path: &Path) -> Result<Restart<V>, IoError> {
         particles,
         params,
         globals,
+        pieces: one_u64("PIECES")?,
     })
+}
+
+/// Complete a restart read from rank file 0 (`first`, of output `step` of `base`) with the other
+/// rank files of the same output, however many ranks wrote it, keeping the particles for which
+/// `keep` is true: how a run on any number of ranks starts from a restart written by any other.
+pub fn add_restart_pieces<V: Vector>(
+    mut first: Restart<V>,
+    base: &str,
+    step: u64,
+    keep: impl Fn(&Particle<V>) -> bool,
+) -> Result<Restart<V>, IoError> {
+    let first_path = crate::naming::restart_vtu(base, step, 0);
+    first.particles.retain(&keep);
+    for piece in 1..first.pieces as usize {
+        let path = crate::naming::restart_vtu(base, step, piece);
+        if !path.exists() {
+            return Err(IoError::new(
+                &path,
+                format!(
+                    "is missing: {} says output {step} has {} rank files",
+                    first_path.display(),
+                    first.pieces
+                ),
+            ));
+        }
+        let other = read_restart::<V>(&path)?;
+        if (other.globals.time, other.globals.step) != (first.globals.time, first.globals.step) {
+            return Err(IoError::new(
+                &path,
+                format!(
+                    "is from step {} but {} from step {}; the files of two runs are mixed",
+                    other.globals.step,
+                    first_path.display(),
+                    first.globals.step
+                ),
+            ));
+        }
+        first
+            .particles
+            .extend(other.particles.into_iter().filter(|p| keep(p)));
+    }
+    Ok(first)
+}
+
+/// All particles of restart output `step` of `base`, from every rank file.
+pub fn read_restart_all<V: Vector>(base: &str, step: u64) -> Result<Restart<V>, IoError> {
+    let first = read_restart::<V>(&crate::naming::restart_vtu(base, step, 0))?;
+    add_restart_pieces(first, base, step, |_| true)
 }

@@ -2,6 +2,8 @@
 //!
 //! - [`decomposition`]: `split_domain`, the regular grid of sub-domains and their neighbour tables
 //!   (seed section 3.2.2);
+//! - `mpi_halo` (feature `mpi`): the halo between ranks; `wire`: particles as messages;
+//! - [`launcher`]: `mpirun` from Rust, for tests and tools;
 //! - [`driver`]: what every project's `setup` and `run` binaries do: parse the command line, read
 //!   and write the files of seed section 5 through `sphdem-io`, step the simulation with progress
 //!   and ETA, and turn every failure into one clear line.
@@ -12,3 +14,8 @@
 
 pub mod decomposition;
 pub mod driver;
+pub mod launcher;
+#[cfg(feature = "mpi")]
+pub mod mpi_halo;
+#[cfg(feature = "mpi")]
+pub mod wire;

@@ -148,6 +148,7 @@ fn validate(nx: usize, dir: &Path, bound: f64) -> Result<bool, DriverError> {
             overwrite: true,
             quiet: false,
             base64: false,
+            split: None,
         },
         Hooks::new,
     )?;

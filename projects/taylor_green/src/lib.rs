@@ -77,6 +77,10 @@ pub struct Case {
     /// Number of outputs over [0, maxtime]
     #[arg(long, default_value_t = OUTSTEP)]
     pub outstep: u64,
+    /// A uniform velocity (U, U) added to the whole flow: the vortices then drift through the
+    /// periodic box (Galilean invariance; the exact solution is the translated one)
+    #[arg(long, default_value_t = 0.0, value_name = "U")]
+    pub advect: f64,
 }
 
 impl Default for Case {
@@ -88,6 +92,7 @@ impl Default for Case {
             noise: 0.0,
             maxtime: MAXTIME,
             outstep: OUTSTEP,
+            advect: 0.0,
         }
     }
 }
@@ -147,7 +152,7 @@ fn hash_unit(mut z: u64) -> f64 {
 }
 
 /// The initial particles: a regular NX×NY lattice with the exact velocity (seed section 3.2.1),
-/// optionally displaced by up to `noise`·PSEP in each direction.
+/// optionally displaced by up to `noise`·PSEP in each direction and moving with (U, U) = `advect`.
 pub fn initial_particles(case: &Case) -> Vec<Particle<Vect>> {
     let p = params(case);
     let dx = p.psep;
@@ -164,7 +169,7 @@ pub fn initial_particles(case: &Case) -> Vec<Particle<Vect>> {
                 r += Vect::new(hash_unit(2 * tag), hash_unit(2 * tag + 1)) * (case.noise * dx);
                 r = Vect::new(r.x.rem_euclid(1.0), r.y.rem_euclid(1.0));
             }
-            let v = exact_velocity(r, 0.0, nu);
+            let v = exact_velocity(r, 0.0, nu) + Vect::splat(case.advect);
             ps.push(Particle::sph(tag, r, v, DENS, dx * dx * DENS, HFAC * dx));
         }
     }

@@ -13,6 +13,8 @@ pub enum DriverError {
     Sim(SimError),
     /// The command line asks for something impossible.
     Usage(String),
+    /// Another rank reports the error (every rank found the same one).
+    Reported,
 }
 
 impl fmt::Display for DriverError {
@@ -21,6 +23,7 @@ impl fmt::Display for DriverError {
             DriverError::Io(e) => write!(f, "{e}"),
             DriverError::Sim(e) => write!(f, "{e}"),
             DriverError::Usage(m) => write!(f, "{m}"),
+            DriverError::Reported => write!(f, "stopped; rank 0 reports why"),
         }
     }
 }
@@ -38,10 +41,12 @@ impl From<SimError> for DriverError {
     }
 }
 
-/// Print `error: …` on one line and exit with status 1 if `result` is an error.
+/// Print `error: …` on one line and exit with status 1 if `result` is an error. Under MPI only
+/// the rank that found the error prints it.
 pub fn exit_on_error<T>(program: &str, result: Result<T, DriverError>) -> T {
     match result {
         Ok(t) => t,
+        Err(DriverError::Reported | DriverError::Sim(SimError::OtherRank)) => std::process::exit(1),
         Err(e) => {
             eprintln!("{program}: error: {e}");
             std::process::exit(1);

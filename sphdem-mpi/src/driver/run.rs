@@ -1,15 +1,16 @@
 //! `run NAME STEP OUT`: continue from the restart of output STEP of NAME and write the outputs of
 //! OUT (seed section 2 and 5), with progress and ETA.
 
-use super::{refuse_unsupported_mpi_launch, DriverError, Progress};
-use crate::decomposition::split_domain;
-use sphdem_core::diagnostics::summarise;
+use super::{DriverError, Processes, Progress};
+use crate::decomposition::{owner, split_domain};
+use sphdem_core::diagnostics::{summarise, summarise_local};
+use sphdem_core::error::SimError;
 use sphdem_core::hooks::{CustomOutput, CustomSim};
-use sphdem_core::prelude::{SerialHalo, Simulation};
+use sphdem_core::prelude::Simulation;
 use sphdem_core::scheme::Scheme;
 use sphdem_core::vector::Vector;
 use sphdem_io::globals_file::GlobalsFile;
-use sphdem_io::restart::{read_restart, write_restart, Restart};
+use sphdem_io::restart::{add_restart_pieces, read_restart, write_restart, Restart};
 use sphdem_io::{domain_file, naming, output, pvd, vtk};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -38,6 +39,9 @@ pub struct RunArgs {
     /// Write output files with base64 instead of raw appended data (restarts stay raw)
     #[arg(long)]
     pub base64: bool,
+    /// Ranks along each axis, e.g. `2,1` (default: the split of the ranks that cuts the least area)
+    #[arg(long, value_delimiter = ',', value_name = "NX,NY[,NZ]")]
+    pub split: Option<Vec<usize>>,
 }
 
 /// What a finished run reports.
@@ -45,10 +49,14 @@ pub struct RunArgs {
 pub struct RunReport {
     /// Steps taken.
     pub steps: u64,
-    /// Number of local particles.
+    /// Number of particles on all ranks.
     pub particles: usize,
-    /// Wall-clock seconds spent stepping (excluding file output).
+    /// Wall-clock seconds spent stepping (excluding file output), on rank 0.
     pub step_seconds: f64,
+    /// Of which in halo operations (waiting for other ranks included).
+    pub halo_seconds: f64,
+    /// The split of the box over the ranks.
+    pub split: Vec<usize>,
     /// Final simulated time.
     pub time: f64,
     /// The last output number written.
@@ -125,11 +133,14 @@ fn check_names(args: &RunArgs) -> Result<PathBuf, DriverError> {
 struct Writer {
     base: String,
     base64: bool,
+    rank: usize,
+    ranks: usize,
     globals: GlobalsFile,
     series: Vec<(f64, String)>,
 }
 
 impl Writer {
+    /// Write this rank's files of the current output (and rank 0's index files); collective.
     fn output<S: Scheme>(
         &mut self,
         sim: &mut Simulation<S>,
@@ -137,7 +148,40 @@ impl Writer {
         restart: bool,
     ) -> Result<(), DriverError> {
         let t0 = Instant::now();
-        let g = sim.globals().clone();
+        let written = self.write_files(sim, hooks, restart);
+        // a rank that cannot write stops every rank (none waits forever in the next exchange)
+        let agreed = sim.data.halo().agree(
+            written
+                .as_ref()
+                .map(|_| ())
+                .map_err(|_| SimError::OtherRank),
+        );
+        written?;
+        agreed?;
+        if restart {
+            // A run restarted from this file starts with a full rebuild at these positions;
+            // doing the same here keeps the two runs bit-identical.
+            sim.data.rebuild()?;
+        }
+        sim.data.globals.timers.io += t0.elapsed().as_secs_f64();
+        // rank 0 holds the totals, every other rank its own values
+        let summary = summarise(&sim.data);
+        let summary = if self.rank == 0 {
+            summary
+        } else {
+            summarise_local(&sim.data)
+        };
+        self.globals.append(sim.globals(), &summary)?;
+        Ok(())
+    }
+
+    fn write_files<S: Scheme>(
+        &mut self,
+        sim: &Simulation<S>,
+        hooks: &(impl CustomSim<S::V> + CustomOutput<S::V>),
+        restart: bool,
+    ) -> Result<(), DriverError> {
+        let g = sim.globals();
         let k = g.out_step;
         let ps = sim.data.locals();
         let encoding = if self.base64 {
@@ -146,73 +190,54 @@ impl Writer {
             vtk::Encoding::Raw
         };
         let vtu = output::write_output(
-            &naming::output_vtu(&self.base, k, 0),
+            &naming::output_vtu(&self.base, k, self.rank),
             encoding,
             ps,
             g.time,
             |r| hooks.r_filter(r),
             |v, r| hooks.v_filter(v, r),
         )?;
-        let pvtu = naming::output_pvtu(&self.base, k);
-        vtk::write_pvtu(
-            &pvtu,
-            &vtu,
-            &[naming::file_name(&naming::output_vtu(&self.base, k, 0))],
-        )?;
-        self.series.push((g.time, naming::file_name(&pvtu)));
-        pvd::write_pvd(&naming::pvd(&self.base), &self.series)?;
+        if self.rank == 0 {
+            let pvtu = naming::output_pvtu(&self.base, k);
+            let pieces: Vec<String> = (0..self.ranks)
+                .map(|r| naming::file_name(&naming::output_vtu(&self.base, k, r)))
+                .collect();
+            vtk::write_pvtu(&pvtu, &vtu, &pieces)?;
+            self.series.push((g.time, naming::file_name(&pvtu)));
+            pvd::write_pvd(&naming::pvd(&self.base), &self.series)?;
+        }
         if restart {
             write_restart(
-                &naming::restart_vtu(&self.base, k, 0),
+                &naming::restart_vtu(&self.base, k, self.rank),
                 &Restart {
                     particles: ps.to_vec(),
                     params: sim.params.clone(),
                     globals: g.clone(),
+                    pieces: self.ranks as u64,
                 },
             )?;
-            // A run restarted from this file starts with a full rebuild at these positions;
-            // doing the same here keeps the two runs bit-identical.
-            sim.data.rebuild()?;
         }
-        sim.data.globals.timers.io += t0.elapsed().as_secs_f64();
-        let g = sim.globals().clone();
-        self.globals.append(&g, &summarise(&sim.data))?;
         Ok(())
     }
 }
 
-/// Run the simulation of scheme `S` as `run` does, with the project's hooks made by
-/// `make_hooks` from the run's parameters.
+/// Run the simulation of scheme `S` as `run` does, on every rank of the job, with the project's
+/// hooks made by `make_hooks` from the run's parameters.
 pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     args: &RunArgs,
     make_hooks: impl FnOnce(&sphdem_core::params::Params) -> H,
 ) -> Result<RunReport, DriverError> {
-    refuse_unsupported_mpi_launch()?;
-    let input = check_names(args)?;
-    let restart = read_restart::<S::V>(&input)?;
-    let mut params = restart.params.clone();
-    let interval = params.output_interval();
-    if let Some(t) = args.maxtime {
-        if !(t.is_finite() && t > restart.globals.time) {
-            return Err(DriverError::Usage(format!(
-                "--maxtime {t} must be later than the restart time {}",
-                restart.globals.time
-            )));
-        }
-        params.outstep = (t / interval).round().max(1.0) as u64;
-        params.maxtime = params.outstep as f64 * interval;
-    }
-    let mut globals = restart.globals.clone();
-    globals.out_step = args.step;
-    if let Some(t) = S::TIME_OVERIDE {
-        globals.time = t;
-    }
-    if let Some(n) = S::NSTEP_OVERIDE {
-        globals.step = n;
-    }
-    let halo = SerialHalo::new(params.boundaries::<S::V>());
-    let mut sim = Simulation::<S>::new(restart.particles, params.clone(), globals, Box::new(halo))?;
+    let processes = Processes::start()?;
+    let rank = processes.rank();
+    // Until the simulation exists every rank checks the same files and gets the same error:
+    // rank 0 reports it, the others stay quiet.
+    let (mut sim, split) = start::<S>(args, &processes).map_err(|e| match e {
+        _ if rank == 0 => e,
+        _ => DriverError::Reported,
+    })?;
+    let params = sim.params.clone();
     let hooks = &mut make_hooks(&params);
+    let quiet = args.quiet || rank != 0;
 
     let nd = S::V::NDIM;
     let sub = &split_domain(
@@ -220,11 +245,11 @@ pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
         &params.rmax[..nd],
         &params.periodic[..nd],
         &params.ghost[..2 * nd],
-        &vec![1; nd],
-    )[0];
+        &split,
+    )[rank];
     domain_file::write_domain(
-        &naming::domain(&args.output, 0),
-        0,
+        &naming::domain(&args.output, rank),
+        rank,
         &sub.lower,
         &sub.upper,
         &sub.neighbours,
@@ -232,15 +257,18 @@ pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     let mut writer = Writer {
         base: args.output.clone(),
         base64: args.base64,
-        globals: GlobalsFile::create(&naming::globals(&args.output, 0))?,
+        rank,
+        ranks: processes.size(),
+        globals: GlobalsFile::create(&naming::globals(&args.output, rank))?,
         series: Vec::new(),
     };
     hooks.calc_output(&mut sim.data);
     writer.output(&mut sim, hooks, false)?;
 
     let step0 = sim.globals().step;
-    let mut progress = Progress::new(sim.globals().time, params.maxtime, step0, args.quiet);
+    let mut progress = Progress::new(sim.globals().time, params.maxtime, step0, quiet);
     let every = params.restart_every_n_steps.max(1);
+    let interval = params.output_interval();
     // Output k is due at anchor + k·interval: anchor = 0 keeps the output times of a run and of its
     // restarts identical (no drift, bit-identical continuation); TIME_OVERIDE moves the clock, so
     // the schedule then starts from the overridden time.
@@ -264,23 +292,78 @@ pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     }
     progress.finish();
     let g = sim.globals();
+    let mut count = [sim.data.locals().len() as f64];
+    sim.data.halo().sum_all(&mut count);
     let report = RunReport {
         steps: g.step - step0,
-        particles: sim.data.locals().len(),
+        particles: count[0] as usize,
         step_seconds: g.timers.step,
+        halo_seconds: g.timers.halo,
         time: g.time,
         last_output: g.out_step,
+        split,
     };
-    if !args.quiet {
+    if !quiet {
         eprintln!(
-            "run: {} steps of {} particles in {:.2} s ({:.3e} particle-steps/s); last output {} at t = {:.6}",
+            "run: {} steps of {} particles on {} rank(s) (split {}) in {:.2} s ({:.3e} \
+             particle-steps/s, {:.1} % in halo exchange on rank 0); last output {} at t = {:.6}",
             report.steps,
             report.particles,
+            processes.size(),
+            report
+                .split
+                .iter()
+                .map(usize::to_string)
+                .collect::<Vec<_>>()
+                .join("x"),
             report.step_seconds,
             report.steps as f64 * report.particles as f64 / report.step_seconds.max(1e-12),
+            100.0 * report.halo_seconds / report.step_seconds.max(1e-12),
             report.last_output,
             report.time
         );
     }
     Ok(report)
+}
+
+/// Read this rank's particles from the restart (whatever number of ranks wrote it) and build the
+/// simulation; returns it with the split of the box over the ranks.
+fn start<S: Scheme>(
+    args: &RunArgs,
+    processes: &Processes,
+) -> Result<(Simulation<S>, Vec<usize>), DriverError> {
+    let input = check_names(args)?;
+    let first = read_restart::<S::V>(&input)?;
+    let bounds = first.params.boundaries::<S::V>();
+    let split = processes.split(&bounds, args.split.as_deref())?;
+    let nd = S::V::NDIM;
+    let (lo, hi) = (&first.params.rmin[..nd], &first.params.rmax[..nd]);
+    let (lo, hi) = (lo.to_vec(), hi.to_vec());
+    let rank = processes.rank();
+    let restart = add_restart_pieces(first, &args.input, args.step, |p| {
+        owner(&lo, &hi, &split, &p.r.to_xyz()[..nd]) == rank
+    })?;
+    let mut params = restart.params.clone();
+    let interval = params.output_interval();
+    if let Some(t) = args.maxtime {
+        if !(t.is_finite() && t > restart.globals.time) {
+            return Err(DriverError::Usage(format!(
+                "--maxtime {t} must be later than the restart time {}",
+                restart.globals.time
+            )));
+        }
+        params.outstep = (t / interval).round().max(1.0) as u64;
+        params.maxtime = params.outstep as f64 * interval;
+    }
+    let mut globals = restart.globals.clone();
+    globals.out_step = args.step;
+    if let Some(t) = S::TIME_OVERIDE {
+        globals.time = t;
+    }
+    if let Some(n) = S::NSTEP_OVERIDE {
+        globals.step = n;
+    }
+    let halo = processes.halo(params.boundaries::<S::V>(), &split);
+    let sim = Simulation::<S>::new(restart.particles, params, globals, halo)?;
+    Ok((sim, split))
 }

@@ -67,6 +67,10 @@ pub fn write_initial<V: Vector>(
     particles: Vec<Particle<V>>,
     params: Params,
 ) -> Result<(), DriverError> {
+    super::refuse_multiple_ranks(
+        "setup writes the initial files on one process",
+        "run setup without mpirun (any number of ranks can then run it)",
+    )?;
     params.validate()?;
     check_particles(&particles, &params)?;
     let name = &args.name;
@@ -99,6 +103,7 @@ pub fn write_initial<V: Vector>(
             particles: data.locals().to_vec(),
             params: params.clone(),
             globals: globals.clone(),
+            pieces: 1,
         },
     )?;
     GlobalsFile::create(&naming::globals(name, 0))?.append(&globals, &summarise(&data))?;

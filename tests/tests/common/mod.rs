@@ -52,6 +52,7 @@ pub fn run_args(input: &str, step: u64, output: &str) -> RunArgs {
         overwrite: false,
         quiet: true,
         base64: false,
+        split: None,
     }
 }
 

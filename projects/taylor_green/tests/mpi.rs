@@ -1,0 +1,169 @@
+//! Taylor–Green under `mpirun` (build with `--features mpi`): the same run on 1, 2 and 4 ranks
+//! with every split, a restart continued on another number of ranks, and a uniform flow that
+//! carries many particles across rank boundaries in every step.
+//!
+//! The bound: ranks change only the order in which a particle's neighbour sums are added (the
+//! neighbour lists are built per sub-domain), so the runs differ by round-off, amplified by the
+//! flow. Measured after 57 steps (t = 0.08), against the serial run: |Δr| ≤ 2.7e-15,
+//! |Δv| ≤ 2.0e-14 (velocity scale 1), |Δρ| ≤ 1.2e-12 (ρ = 1000) on every split. A serial run whose
+//! initial positions are moved by 2.5e-16 deviates from the unmoved one by as much (3.6e-15,
+//! 2.7e-14, 1.3e-12): this is round-off, which the instability of the start lattice then grows
+//! to 1e-9 by t = 0.16 in both comparisons alike. Asserted at t = 0.08: 1e-10 in r and v, 1e-7 in ρ,
+//! ten thousand times the measured round-off and far below the effect of a real fault (a missing
+//! ghost or a wrong transform changes v by 1e-3 or more within one step).
+#![cfg(feature = "mpi")]
+
+use sphdem_core::diagnostics::compare_by_tag;
+use sphdem_io::restart::read_restart_all;
+use sphdem_io::{naming, vtk::Vtu};
+use sphdem_mpi::launcher::{mpirun, output_within};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const SETUP: &str = env!("CARGO_BIN_EXE_taylor_green-setup");
+const RUN: &str = env!("CARGO_BIN_EXE_taylor_green-run");
+
+fn fresh_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("sphdem-mpi-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn base(dir: &Path, name: &str) -> String {
+    dir.join(name).to_string_lossy().into_owned()
+}
+
+fn check(mut command: Command) -> String {
+    let out = output_within(&mut command, std::time::Duration::from_secs(300))
+        .expect("mpirun is installed (apt install openmpi-bin) and finishes");
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(out.status.success(), "{command:?} failed:\n{err}");
+    err
+}
+
+fn setup(name: &str, extra: &[&str]) {
+    let mut c = Command::new(SETUP);
+    c.arg(name).args(["--nx", "40"]).args(extra);
+    check(c);
+}
+
+/// `mpirun -n ranks run input step output --maxtime t [--split s]`.
+fn run(ranks: usize, split: Option<&str>, input: &str, step: u64, output: &str, maxtime: f64) {
+    let mut c = mpirun(ranks, 1, Path::new(RUN));
+    c.args([input, &step.to_string(), output, "--quiet"])
+        .args(["--maxtime", &maxtime.to_string()]);
+    if let Some(s) = split {
+        c.args(["--split", s]);
+    }
+    check(c);
+}
+
+/// The sorted tags of output `k` of `out`, from all `ranks` files.
+fn output_tags(out: &str, k: u64, ranks: usize) -> Vec<i64> {
+    let mut tags: Vec<i64> = (0..ranks)
+        .flat_map(|r| {
+            let vtu = Vtu::read(&naming::output_vtu(out, k, r)).unwrap();
+            match &vtu.point_array("tag").unwrap().values {
+                sphdem_io::vtk::Values::I64(t) => t.clone(),
+                other => panic!("tag is {}", other.type_name()),
+            }
+        })
+        .collect();
+    tags.sort_unstable();
+    tags
+}
+
+fn assert_same_state(a: &str, b: &str, step: u64) {
+    let ra = read_restart_all::<glam::DVec2>(a, step).unwrap();
+    let rb = read_restart_all::<glam::DVec2>(b, step).unwrap();
+    assert_eq!(
+        ra.globals.step, rb.globals.step,
+        "{a} and {b}: same number of steps"
+    );
+    let dev = compare_by_tag(&ra.particles, &rb.particles).unwrap();
+    assert!(
+        dev.position < 1e-10 && dev.velocity < 1e-10 && dev.density < 1e-7,
+        "{a} against {b}: {dev:?}"
+    );
+}
+
+#[test]
+fn same_run_on_1_2_and_4_ranks_with_every_split() {
+    let dir = fresh_dir("splits");
+    let init = base(&dir, "tg");
+    setup(&init, &[]);
+    // outputs every 0.02: four outputs, ~55 steps; the last is a restart
+    let serial = base(&dir, "serial");
+    run(1, None, &init, 0, &serial, 0.08);
+    let serial_tags = output_tags(&serial, 2, 1);
+    assert_eq!(serial_tags.len(), 1600);
+    for (ranks, split) in [(2, "2,1"), (2, "1,2"), (4, "2,2")] {
+        let out = base(&dir, &format!("split{}", split.replace(',', "x")));
+        run(ranks, Some(split), &init, 0, &out, 0.08);
+        for k in 0..=4 {
+            assert_eq!(
+                output_tags(&out, k, ranks),
+                output_tags(&serial, k, 1),
+                "output {k}"
+            );
+        }
+        assert_same_state(&serial, &out, 4);
+        // rank 0's Globals file holds the totals; the Domain files the split
+        let globals = sphdem_io::globals_file::read_table(&naming::globals(&out, 0)).unwrap();
+        assert_eq!(globals.column("n").unwrap().last(), Some(&1600.0));
+        for r in 0..ranks {
+            assert!(naming::domain(&out, r).exists());
+        }
+    }
+}
+
+#[test]
+fn restart_written_on_4_ranks_continues_on_2_and_1() {
+    let dir = fresh_dir("restart");
+    let init = base(&dir, "tg");
+    setup(&init, &[]);
+    let whole = base(&dir, "whole");
+    run(1, None, &init, 0, &whole, 0.08);
+    let first = base(&dir, "first");
+    run(4, None, &init, 0, &first, 0.04);
+    for ranks in [2, 1] {
+        let second = base(&dir, &format!("second{ranks}"));
+        run(ranks, None, &first, 2, &second, 0.08);
+        assert_same_state(&whole, &second, 4);
+    }
+}
+
+#[test]
+fn uniform_flow_through_rank_boundaries_loses_and_duplicates_nothing() {
+    let dir = fresh_dir("advect");
+    let init = base(&dir, "tg");
+    // U = 3 along both axes: by t = 0.08 about half of the particles have crossed a boundary of the
+    // 2×2 split (sub-domains 0.5 wide), some fifty in every rebuild; by t = 0.3 each has moved 0.9
+    // along each axis, so every particle has crossed at least two
+    setup(&init, &["--advect", "3"]);
+    let serial = base(&dir, "serial");
+    run(1, None, &init, 0, &serial, 0.08);
+    let out = base(&dir, "four");
+    run(4, Some("2,2"), &init, 0, &out, 0.08);
+    assert_same_state(&serial, &out, 4);
+    let more = base(&dir, "more");
+    run(4, Some("2,2"), &out, 4, &more, 0.3);
+    let all: Vec<i64> = (1..=1600).collect();
+    for k in 0..=4 {
+        assert_eq!(output_tags(&out, k, 4), all, "output {k}");
+    }
+    for k in 4..=15 {
+        assert_eq!(output_tags(&more, k, 4), all, "output {k}");
+    }
+    // rank 0 owns other particles at the end than at the start
+    let tags = |out: &str, k| {
+        Vtu::read(&naming::output_vtu(out, k, 0))
+            .unwrap()
+            .point_array("tag")
+            .unwrap()
+            .values
+            .clone()
+    };
+    assert_ne!(tags(&out, 0), tags(&more, 15));
+}

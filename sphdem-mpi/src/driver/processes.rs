@@ -1,0 +1,121 @@
+//! The processes of a run: MPI_COMM_WORLD in a build with the `mpi` feature, one process
+//! otherwise. Chooses the split of the box over the ranks and makes each rank's halo.
+
+use super::DriverError;
+use crate::decomposition::choose_split;
+use sphdem_core::halo::{Boundaries, Halo, SerialHalo};
+use sphdem_core::vector::Vector;
+
+/// How many ranks the launcher (mpirun, srun, …) started, from its environment.
+fn launched_ranks() -> usize {
+    ["OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "MPI_LOCALNRANKS"]
+        .iter()
+        .find_map(|k| std::env::var(k).ok())
+        .and_then(|s| s.parse::<usize>().ok())
+        .unwrap_or(1)
+}
+
+/// Stop at once, with one line saying what to do, when `program` was started on several ranks but
+/// cannot use them (rather than run P copies that write the same files).
+pub(crate) fn refuse_multiple_ranks(program: &str, fix: &str) -> Result<(), DriverError> {
+    match launched_ranks() {
+        1 => Ok(()),
+        n => Err(DriverError::Usage(format!(
+            "started on {n} MPI ranks, but {program}; {fix}"
+        ))),
+    }
+}
+
+/// The ranks of this run.
+pub(crate) struct Processes {
+    rank: usize,
+    size: usize,
+    #[cfg(feature = "mpi")]
+    universe: mpi::environment::Universe,
+}
+
+impl Processes {
+    /// Join the run: initialise MPI (in an `mpi` build), or check that this is the only process.
+    pub fn start() -> Result<Self, DriverError> {
+        #[cfg(feature = "mpi")]
+        {
+            use mpi::traits::Communicator;
+            let (universe, _) = mpi::initialize_with_threading(mpi::Threading::Funneled)
+                .ok_or_else(|| {
+                    DriverError::Usage(
+                        "MPI is already initialised in this process; run() starts and finishes \
+                         MPI itself, so call it once per process"
+                            .into(),
+                    )
+                })?;
+            let world = universe.world();
+            Ok(Processes {
+                rank: world.rank() as usize,
+                size: world.size() as usize,
+                universe,
+            })
+        }
+        #[cfg(not(feature = "mpi"))]
+        {
+            refuse_multiple_ranks(
+                "this build has no MPI support",
+                "run on one process, or rebuild with `cargo build --features mpi` (needs \
+                 libopenmpi-dev libclang-dev)",
+            )?;
+            Ok(Processes { rank: 0, size: 1 })
+        }
+    }
+
+    /// This process's rank.
+    pub fn rank(&self) -> usize {
+        self.rank
+    }
+
+    /// Number of ranks.
+    pub fn size(&self) -> usize {
+        self.size
+    }
+
+    /// The split of `bounds` over the ranks: `forced` (from `--split`) if given, checked against the
+    /// number of ranks and NDIM, else the one that cuts the least area ([`choose_split`]).
+    pub fn split<V: Vector>(
+        &self,
+        bounds: &Boundaries<V>,
+        forced: Option<&[usize]>,
+    ) -> Result<Vec<usize>, DriverError> {
+        let nd = V::NDIM;
+        match forced {
+            Some(s) if s.len() != nd || s.iter().product::<usize>() != self.size => {
+                Err(DriverError::Usage(format!(
+                    "--split {} needs {nd} numbers whose product is the number of ranks ({})",
+                    s.iter().map(usize::to_string).collect::<Vec<_>>().join(","),
+                    self.size
+                )))
+            }
+            Some(s) => Ok(s.to_vec()),
+            None => {
+                let lengths: Vec<f64> = (0..nd)
+                    .map(|d| bounds.upper.get(d) - bounds.lower.get(d))
+                    .collect();
+                Ok(choose_split(self.size, &lengths, &bounds.periodic[..nd]))
+            }
+        }
+    }
+
+    /// This rank's halo for the split `split` of `bounds` (on one process, the serial halo).
+    pub fn halo<V: Vector>(&self, bounds: Boundaries<V>, split: &[usize]) -> Box<dyn Halo<V>> {
+        if self.size == 1 {
+            return Box::new(SerialHalo::new(bounds));
+        }
+        #[cfg(feature = "mpi")]
+        {
+            Box::new(crate::mpi_halo::MpiHalo::new(
+                self.universe.world(),
+                bounds,
+                split,
+            ))
+        }
+        #[cfg(not(feature = "mpi"))]
+        unreachable!("a build without MPI has one process (split {split:?})")
+    }
+}
