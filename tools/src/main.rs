@@ -6,11 +6,13 @@
 //!   a PNG;
 //! - `sphdem stress taylor_green`: sweep the CFL factor and the initial-position noise and report
 //!   where runs stay stable and bounded;
+//! - `sphdem scale taylor_green --nx 400 --ranks 1,2,4`: strong scaling under MPI;
 //! - `sphdem new-project NAME`: copy a project under a new name.
 
 mod font;
 mod plot;
 mod png;
+mod scale;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use plot::{Plot, Series, PALETTE};
@@ -66,6 +68,24 @@ enum Command {
         nx: Vec<usize>,
         /// Directory for the CSV and the plot
         #[arg(long, default_value = "bench")]
+        dir: PathBuf,
+    },
+    /// Strong scaling under MPI: the same run on each number of ranks (builds the case with
+    /// `--features mpi`; needs libopenmpi-dev libclang-dev and mpirun)
+    Scale {
+        /// The case
+        case: CaseName,
+        /// Particles per side
+        #[arg(long, default_value_t = 400)]
+        nx: usize,
+        /// Numbers of ranks to run on (one thread each); efficiency is relative to the first
+        #[arg(long, value_delimiter = ',', default_value = "1,2,4")]
+        ranks: Vec<usize>,
+        /// Steps per run (about)
+        #[arg(long, default_value_t = 50)]
+        steps: usize,
+        /// Directory for the runs and the CSV
+        #[arg(long, default_value = "scale")]
         dir: PathBuf,
     },
     /// Start a new project by copying one: projects/FROM becomes projects/NAME, with the package,
@@ -543,6 +563,13 @@ fn main() {
             nx,
             dir,
         } => bench(nx, dir),
+        Command::Scale {
+            case: CaseName::TaylorGreen,
+            nx,
+            ranks,
+            steps,
+            dir,
+        } => scale::scale(*nx, ranks, *steps, dir),
         Command::NewProject {
             name,
             from,

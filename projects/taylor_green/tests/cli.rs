@@ -88,3 +88,41 @@ fn setup_then_run_writes_the_files_of_seed_section_5() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// Started by mpirun on several ranks, a build without MPI stops with one line saying how to
+/// rebuild, before touching any file (the launcher's environment is what it sees).
+#[cfg(not(feature = "mpi"))]
+#[test]
+fn several_ranks_without_mpi_support_is_one_line() {
+    let dir = tmp("no-mpi");
+    for (program, args) in [
+        (env!("CARGO_BIN_EXE_taylor_green-setup"), vec!["tg"]),
+        (
+            env!("CARGO_BIN_EXE_taylor_green-run"),
+            vec!["tg", "0", "out"],
+        ),
+    ] {
+        let out = Command::new(program)
+            .current_dir(&dir)
+            .env("OMPI_COMM_WORLD_SIZE", "2")
+            .args(&args)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains("2 MPI ranks"), "{err}");
+    }
+    let out = Command::new(env!("CARGO_BIN_EXE_taylor_green-run"))
+        .env("OMPI_COMM_WORLD_SIZE", "2")
+        .args(["tg", "0", "out"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--features mpi"));
+    assert_eq!(
+        std::fs::read_dir(&dir).unwrap().count(),
+        0,
+        "no file written"
+    );
+}

@@ -167,3 +167,28 @@ fn uniform_flow_through_rank_boundaries_loses_and_duplicates_nothing() {
     };
     assert_ne!(tags(&out, 0), tags(&more, 15));
 }
+
+/// A bad split, or sub-domains narrower than the kernel's reach, stop every rank with one line
+/// (printed once, by rank 0) that names the fix.
+#[test]
+fn impossible_splits_are_one_clear_line() {
+    let dir = fresh_dir("bad-split");
+    let init = base(&dir, "tg");
+    // nx = 16: h = 0.125, reach 0.3 > the 0.25 of four sub-domains along x
+    let mut c = Command::new(SETUP);
+    c.arg(&init).args(["--nx", "16"]);
+    check(c);
+    for (ranks, split, expected) in [(2, "3,1", "product"), (4, "4,1", "fewer ranks")] {
+        let mut c = mpirun(ranks, 1, Path::new(RUN));
+        c.args([&init, "0", &base(&dir, "out"), "--split", split]);
+        let out = output_within(&mut c, std::time::Duration::from_secs(120)).unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success());
+        let ours: Vec<&str> = err
+            .lines()
+            .filter(|l| l.starts_with("run: error:"))
+            .collect();
+        assert_eq!(ours.len(), 1, "{err}");
+        assert!(ours[0].contains(expected), "{err}");
+    }
+}

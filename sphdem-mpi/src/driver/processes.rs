@@ -66,6 +66,15 @@ impl Processes {
         }
     }
 
+    /// Wait until every rank gets here.
+    pub fn barrier(&self) {
+        #[cfg(feature = "mpi")]
+        {
+            use mpi::traits::CommunicatorCollectives;
+            self.universe.world().barrier();
+        }
+    }
+
     /// This process's rank.
     pub fn rank(&self) -> usize {
         self.rank

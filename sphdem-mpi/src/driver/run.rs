@@ -129,6 +129,21 @@ fn check_names(args: &RunArgs) -> Result<PathBuf, DriverError> {
     Ok(input)
 }
 
+/// Make a rank's file operation collective: a rank that cannot write stops every rank (none waits
+/// forever in the next exchange), the others with [`SimError::OtherRank`].
+fn agreed<S: Scheme, T>(
+    sim: &Simulation<S>,
+    result: Result<T, DriverError>,
+) -> Result<T, DriverError> {
+    let verdict = sim
+        .data
+        .halo()
+        .agree(result.as_ref().map(|_| ()).map_err(|_| SimError::OtherRank));
+    let value = result?;
+    verdict?;
+    Ok(value)
+}
+
 /// The files of one output.
 struct Writer {
     base: String,
@@ -149,15 +164,7 @@ impl Writer {
     ) -> Result<(), DriverError> {
         let t0 = Instant::now();
         let written = self.write_files(sim, hooks, restart);
-        // a rank that cannot write stops every rank (none waits forever in the next exchange)
-        let agreed = sim.data.halo().agree(
-            written
-                .as_ref()
-                .map(|_| ())
-                .map_err(|_| SimError::OtherRank),
-        );
-        written?;
-        agreed?;
+        agreed(sim, written)?;
         if restart {
             // A run restarted from this file starts with a full rebuild at these positions;
             // doing the same here keeps the two runs bit-identical.
@@ -171,7 +178,8 @@ impl Writer {
         } else {
             summarise_local(&sim.data)
         };
-        self.globals.append(sim.globals(), &summary)?;
+        let appended = self.globals.append(sim.globals(), &summary);
+        agreed(sim, appended.map_err(DriverError::from))?;
         Ok(())
     }
 
@@ -222,16 +230,41 @@ impl Writer {
 }
 
 /// Run the simulation of scheme `S` as `run` does, on every rank of the job, with the project's
-/// hooks made by `make_hooks` from the run's parameters.
+/// hooks made by `make_hooks` from the run's parameters. On several ranks an error is printed here
+/// by the rank that found it (rank 0 for errors every rank found) before any rank exits, and
+/// returned as [`DriverError::Reported`].
 pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     args: &RunArgs,
     make_hooks: impl FnOnce(&sphdem_core::params::Params) -> H,
 ) -> Result<RunReport, DriverError> {
     let processes = Processes::start()?;
+    let result = run_on::<S, H>(&processes, args, make_hooks);
+    match result {
+        Err(e) if processes.size() > 1 => {
+            if !matches!(
+                e,
+                DriverError::Reported | DriverError::Sim(SimError::OtherRank)
+            ) {
+                eprintln!("run: error: {e}");
+            }
+            // every rank gets here (all failures are agreed), and none exits before the message
+            // is out: mpirun stops the job at the first rank that exits with an error
+            processes.barrier();
+            Err(DriverError::Reported)
+        }
+        other => other,
+    }
+}
+
+fn run_on<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
+    processes: &Processes,
+    args: &RunArgs,
+    make_hooks: impl FnOnce(&sphdem_core::params::Params) -> H,
+) -> Result<RunReport, DriverError> {
     let rank = processes.rank();
     // Until the simulation exists every rank checks the same files and gets the same error:
     // rank 0 reports it, the others stay quiet.
-    let (mut sim, split) = start::<S>(args, &processes).map_err(|e| match e {
+    let (mut sim, split) = start::<S>(args, processes).map_err(|e| match e {
         _ if rank == 0 => e,
         _ => DriverError::Reported,
     })?;
@@ -247,19 +280,20 @@ pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
         &params.ghost[..2 * nd],
         &split,
     )[rank];
-    domain_file::write_domain(
+    let files = domain_file::write_domain(
         &naming::domain(&args.output, rank),
         rank,
         &sub.lower,
         &sub.upper,
         &sub.neighbours,
-    )?;
+    )
+    .and_then(|()| GlobalsFile::create(&naming::globals(&args.output, rank)));
     let mut writer = Writer {
         base: args.output.clone(),
         base64: args.base64,
         rank,
         ranks: processes.size(),
-        globals: GlobalsFile::create(&naming::globals(&args.output, rank))?,
+        globals: agreed(&sim, files.map_err(DriverError::from))?,
         series: Vec::new(),
     };
     hooks.calc_output(&mut sim.data);
