@@ -118,7 +118,7 @@ impl Processes {
         }
         #[cfg(feature = "mpi")]
         {
-            Box::new(crate::mpi_halo::MpiHalo::new(
+            Box::new(crate::mpi_halo::mpi_halo(
                 self.universe.world(),
                 bounds,
                 split,

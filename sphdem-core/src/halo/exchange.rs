@@ -1,0 +1,334 @@
+//! [`FaceHalo`]: the halo of one sub-domain of a regular grid, over any [`Transport`] (one
+//! process, or MPI between ranks in `sphdem-mpi`).
+//!
+//! Every exchange runs axis by axis: along axis d the particles within the margin of each face go
+//! across it (to the rank beyond, or as images made here for a periodic wrap onto this rank or a
+//! mirror wall), taking the ghosts made along earlier axes with them, so edge and corner
+//! neighbours are reached in NDIM hops without ever being addressed. Ghost updates replay the same
+//! lists in the same order; reverse sums replay them backwards.
+
+use super::{Boundaries, Face, Halo, Transform};
+use crate::error::SimError;
+use crate::particle::Particle;
+use crate::vector::Vector;
+use std::ops::Range;
+
+/// How particles and reductions travel between ranks.
+pub trait Transport: Send + Sync {
+    /// This process's rank.
+    fn rank(&self) -> usize;
+    /// Number of ranks.
+    fn size(&self) -> usize;
+    /// Send `send` to rank `to` and append to `out` what rank `from` sends with the same `tag`
+    /// (either may be absent). Must not deadlock whatever order the ranks call it in.
+    fn swap<V: Vector>(
+        &self,
+        to: Option<usize>,
+        from: Option<usize>,
+        tag: i32,
+        send: &[Particle<V>],
+        out: &mut Vec<Particle<V>>,
+    );
+    /// Global minimum over ranks.
+    fn min_all(&self, x: f64) -> f64;
+    /// Global sums over ranks, element by element, in place.
+    fn sum_all(&self, xs: &mut [f64]);
+}
+
+/// One transfer of ghosts: copies of `send` (owner index, map) go `to` a rank (or are appended
+/// here when `local`), and the copies that `from` sends land in `recv`.
+#[derive(Clone, Debug)]
+struct Link<V: Vector> {
+    send: Vec<(u32, Transform<V>)>,
+    local: bool,
+    to: Option<usize>,
+    from: Option<usize>,
+    tag: i32,
+    recv: Range<usize>,
+}
+
+/// Message tags: ghosts along axis d towards side s use `2d + s`, migration `8 + 2d + s`.
+const MIGRATION_TAG: i32 = 8;
+
+/// The halo of the sub-domain [lower, upper] of the global box, with the given faces.
+pub struct FaceHalo<V: Vector, T: Transport> {
+    transport: T,
+    lower: V,
+    upper: V,
+    global: Boundaries<V>,
+    /// `faces[d][0]` beyond the lower face along axis d, `faces[d][1]` beyond the upper face.
+    faces: Vec<[Face<V>; 2]>,
+    links: Vec<Link<V>>,
+    packed: Vec<Particle<V>>,
+}
+
+impl<V: Vector, T: Transport> FaceHalo<V, T> {
+    /// The halo of sub-domain [`lower`, `upper`] of `global`, whose faces are `faces` (NDIM pairs).
+    pub fn with_faces(
+        transport: T,
+        global: Boundaries<V>,
+        lower: V,
+        upper: V,
+        faces: Vec<[Face<V>; 2]>,
+    ) -> Self {
+        assert_eq!(faces.len(), V::NDIM, "one pair of faces per axis");
+        FaceHalo {
+            transport,
+            lower,
+            upper,
+            global,
+            faces,
+            links: Vec::new(),
+            packed: Vec::new(),
+        }
+    }
+
+    /// Number of ghosts currently held.
+    pub fn num_ghosts(&self) -> usize {
+        self.links.iter().map(|l| l.recv.len()).sum()
+    }
+
+    /// Carry out `link`: the images of its send list, made from `particles` as they are now,
+    /// appended to `arrived`.
+    fn transfer(
+        &mut self,
+        link: &Link<V>,
+        particles: &[Particle<V>],
+        arrived: &mut Vec<Particle<V>>,
+    ) {
+        let mut packed = std::mem::take(&mut self.packed);
+        packed.clear();
+        packed.extend(
+            link.send
+                .iter()
+                .map(|(i, t)| t.apply(&particles[*i as usize])),
+        );
+        if link.local {
+            arrived.extend_from_slice(&packed);
+        } else {
+            self.transport
+                .swap(link.to, link.from, link.tag, &packed, arrived);
+        }
+        self.packed = packed;
+    }
+}
+
+fn blow_up<V: Vector>(step: u64, time: f64, p: &Particle<V>, what: String) -> SimError {
+    SimError::BlowUp {
+        step,
+        time,
+        tag: p.tag,
+        what,
+    }
+}
+
+impl<V: Vector, T: Transport> Halo<V> for FaceHalo<V, T> {
+    fn rank(&self) -> usize {
+        self.transport.rank()
+    }
+    fn size(&self) -> usize {
+        self.transport.size()
+    }
+    fn sub_domain(&self) -> (V, V) {
+        (self.lower, self.upper)
+    }
+
+    fn migrate(
+        &mut self,
+        particles: &mut Vec<Particle<V>>,
+        step: u64,
+        time: f64,
+    ) -> Result<(), SimError> {
+        self.links.clear();
+        let mut error = None;
+        let mut leaving: [Vec<Particle<V>>; 2] = [Vec::new(), Vec::new()];
+        for d in 0..V::NDIM {
+            let (lo, hi) = (self.lower.get(d), self.upper.get(d));
+            let (glo, ghi) = (self.global.lower.get(d), self.global.upper.get(d));
+            let glen = ghi - glo;
+            let mut i = 0;
+            while i < particles.len() {
+                let x = particles[i].r.get(d);
+                let side = if x < lo {
+                    0
+                } else if x >= hi {
+                    1
+                } else {
+                    i += 1;
+                    continue;
+                };
+                match self.faces[d][side] {
+                    Face::Rank(_, t) => {
+                        leaving[side].push(t.apply(&particles.swap_remove(i)));
+                        continue;
+                    }
+                    Face::Wrap(t) => particles[i] = t.apply(&particles[i]),
+                    // reflected in the wall (a particle exactly on it stays as it is)
+                    Face::Mirror { wall, .. } if x != wall => {
+                        particles[i] = Transform::mirror(d, wall, false).apply(&particles[i]);
+                    }
+                    Face::Mirror { .. } => {}
+                    Face::Closed => {
+                        if x < glo - 0.25 * glen || x > ghi + 0.25 * glen {
+                            error.get_or_insert(blow_up(
+                                step,
+                                time,
+                                &particles[i],
+                                format!("left the domain (r[{d}] = {x:.6e}, box [{glo}, {ghi}])"),
+                            ));
+                        }
+                    }
+                }
+                let x = particles[i].r.get(d);
+                if matches!(self.faces[d][side], Face::Wrap(_) | Face::Mirror { .. })
+                    && !(lo..=hi).contains(&x)
+                {
+                    error.get_or_insert(blow_up(
+                        step,
+                        time,
+                        &particles[i],
+                        format!("moved more than one box length in a step (r[{d}] = {x:.6e})"),
+                    ));
+                }
+                i += 1;
+            }
+            for (side, out) in leaving.iter_mut().enumerate() {
+                let to = self.faces[d][side].rank();
+                let from = self.faces[d][1 - side].rank();
+                if to.is_none() && from.is_none() {
+                    continue;
+                }
+                let first = particles.len();
+                let tag = MIGRATION_TAG + 2 * d as i32 + side as i32;
+                self.transport.swap(to, from, tag, out, particles);
+                out.clear();
+                if let Some(p) = particles[first..]
+                    .iter()
+                    .find(|p| !(lo..=hi).contains(&p.r.get(d)))
+                {
+                    error.get_or_insert(blow_up(
+                        step,
+                        time,
+                        p,
+                        format!(
+                            "moved more than one sub-domain in a step (r[{d}] = {:.6e}, \
+                             sub-domain [{lo}, {hi}])",
+                            p.r.get(d)
+                        ),
+                    ));
+                }
+            }
+        }
+        self.agree(error.map_or(Ok(()), Err))
+    }
+
+    fn make_ghosts(&mut self, particles: &mut Vec<Particle<V>>, margin: f64) {
+        self.links.clear();
+        let mut arrived = Vec::new();
+        for d in 0..V::NDIM {
+            let (lo, hi) = (self.lower.get(d), self.upper.get(d));
+            // send lists from the locals and the ghosts of earlier axes only
+            let count = particles.len();
+            let mut axis_links = Vec::with_capacity(4);
+            for side in 0..2 {
+                let near = |x: f64| {
+                    if side == 0 {
+                        x < lo + margin
+                    } else {
+                        x > hi - margin
+                    }
+                };
+                let list = |t: Transform<V>| -> Vec<(u32, Transform<V>)> {
+                    (0..count)
+                        .filter(|&i| near(particles[i].r.get(d)))
+                        .map(|i| (i as u32, t))
+                        .collect()
+                };
+                let link = |send, local, to, from| Link {
+                    send,
+                    local,
+                    to,
+                    from,
+                    tag: 2 * d as i32 + side as i32,
+                    recv: 0..0,
+                };
+                let face = self.faces[d][side];
+                // images made here: a periodic wrap onto this rank itself, or a mirror wall
+                match face {
+                    Face::Wrap(t) => axis_links.push(link(list(t), true, None, None)),
+                    Face::Mirror { wall, no_slip } => {
+                        let t = Transform::mirror(d, wall, no_slip);
+                        axis_links.push(link(list(t), true, None, None));
+                    }
+                    Face::Rank(..) | Face::Closed => {}
+                }
+                // the exchange with the ranks: send across this face, receive what the rank
+                // across the opposite face sends this way (either may be absent)
+                let to = face.rank();
+                let from = self.faces[d][1 - side].rank();
+                if to.is_some() || from.is_some() {
+                    let send = match face {
+                        Face::Rank(_, t) => list(t),
+                        _ => Vec::new(),
+                    };
+                    axis_links.push(link(send, false, to, from));
+                }
+            }
+            for mut link in axis_links {
+                arrived.clear();
+                self.transfer(&link, &particles[..count], &mut arrived);
+                link.recv = particles.len()..particles.len() + arrived.len();
+                particles.extend_from_slice(&arrived);
+                self.links.push(link);
+            }
+        }
+    }
+
+    fn sync_ghosts(&mut self, particles: &mut [Particle<V>]) {
+        let links = std::mem::take(&mut self.links);
+        let mut arrived = Vec::new();
+        for link in &links {
+            arrived.clear();
+            self.transfer(link, particles, &mut arrived);
+            assert_eq!(
+                arrived.len(),
+                link.recv.len(),
+                "a neighbour's ghost list changed between rebuilds"
+            );
+            particles[link.recv.clone()].copy_from_slice(&arrived);
+        }
+        self.links = links;
+    }
+
+    fn reverse_sum(
+        &mut self,
+        particles: &mut [Particle<V>],
+        add: &(dyn Fn(&mut Particle<V>, &Particle<V>) + Sync),
+    ) {
+        let links = std::mem::take(&mut self.links);
+        let mut back = Vec::new();
+        for link in links.iter().rev() {
+            back.clear();
+            if link.local {
+                back.extend_from_slice(&particles[link.recv.clone()]);
+            } else {
+                // the ghosts go back the way they came
+                let ghosts = particles[link.recv.clone()].to_vec();
+                self.transport
+                    .swap(link.from, link.to, link.tag, &ghosts, &mut back);
+            }
+            for ((owner, _), ghost) in link.send.iter().zip(&back) {
+                add(&mut particles[*owner as usize], ghost);
+            }
+        }
+        self.links = links;
+    }
+
+    fn min_all(&self, x: f64) -> f64 {
+        self.transport.min_all(x)
+    }
+
+    fn sum_all(&self, xs: &mut [f64]) {
+        self.transport.sum_all(xs)
+    }
+}

@@ -1,0 +1,169 @@
+//! The halo: the only door between a sub-domain and the rest of the world (DESIGN.md).
+//!
+//! A [`Halo`] migrates particles that left the local sub-domain, appends ghost copies of the
+//! particles within a margin of its faces, keeps those ghosts in step with their owners, sums ghost
+//! contributions back to owners, and performs global reductions. One implementation serves every
+//! case: [`FaceHalo`], the halo of one sub-domain of a regular grid whose [`Face`]s lead to other
+//! ranks, to this rank itself across a periodic box, to a mirror wall or nowhere, over a
+//! [`Transport`]. [`SerialHalo`] is it on one process (the whole box, [`Alone`]); `sphdem-mpi`'s
+//! MPI halo is it between ranks. DENS_DROP is a transform applied on the way through
+//! (original-behaviour.md section 2.4).
+
+mod exchange;
+mod face;
+mod serial;
+
+pub use exchange::{FaceHalo, Transport};
+pub use face::Face;
+pub use serial::{Alone, SerialHalo};
+
+use crate::error::SimError;
+use crate::particle::{Kind, Particle};
+use crate::vector::Vector;
+
+/// The global box and what happens at each of its faces (seed section 3.1.2).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Boundaries<V: Vector> {
+    /// Lower corner RMIN.
+    pub lower: V,
+    /// Upper corner RMAX.
+    pub upper: V,
+    /// `PERIODIC[d]`: the box wraps along axis d.
+    pub periodic: [bool; 3],
+    /// `GHOST[2d]`, `GHOST[2d+1]`: 0 none, 1 free-slip mirror, 2 no-slip mirror, at the lower/upper face.
+    pub ghost: [u8; 6],
+    /// `DENS_DROP[d]`: density added to fluid copies arriving from the lower side (subtracted from the upper).
+    pub dens_drop: [f64; 3],
+}
+
+/// An affine map applied to a particle when it is copied or moved through a face:
+/// r' = flip∘r + shift, v' = vflip∘v (also v̂, v0), ρ' = ρ + dens_add (fluid only).
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Transform<V: Vector> {
+    /// ±1 per component of the position.
+    pub flip: V,
+    /// Added to the position after the flip.
+    pub shift: V,
+    /// ±1 per component of the velocities.
+    pub vflip: V,
+    /// Added to the density of fluid particles.
+    pub dens_add: f64,
+}
+
+#[inline(always)]
+fn mul_elem<V: Vector>(a: V, b: V) -> V {
+    let mut out = a;
+    for d in 0..V::NDIM {
+        out.set(d, a.get(d) * b.get(d));
+    }
+    out
+}
+
+fn ones<V: Vector>() -> V {
+    V::from_slice(&[1.0; 3])
+}
+
+impl<V: Vector> Transform<V> {
+    /// The identity map.
+    pub fn identity() -> Self {
+        Transform {
+            flip: ones(),
+            shift: V::ZERO,
+            vflip: ones(),
+            dens_add: 0.0,
+        }
+    }
+
+    /// A periodic shift by `shift` along one axis, with the density jump of DENS_DROP.
+    pub fn periodic(axis: usize, shift: f64, dens_add: f64) -> Self {
+        let mut t = Self::identity();
+        t.shift.set(axis, shift);
+        t.dens_add = dens_add;
+        t
+    }
+
+    /// The mirror image in the plane x_axis = `wall`: slip flips the normal velocity,
+    /// no-slip (GHOST = 2) negates the whole velocity.
+    pub fn mirror(axis: usize, wall: f64, no_slip: bool) -> Self {
+        let mut t = Self::identity();
+        t.flip.set(axis, -1.0);
+        t.shift.set(axis, 2.0 * wall);
+        if no_slip {
+            t.vflip = -t.vflip;
+        } else {
+            t.vflip.set(axis, -1.0);
+        }
+        t
+    }
+
+    /// The map "first `self`, then `next`".
+    pub fn then(self, next: Transform<V>) -> Self {
+        Transform {
+            flip: mul_elem(self.flip, next.flip),
+            shift: mul_elem(self.shift, next.flip) + next.shift,
+            vflip: mul_elem(self.vflip, next.vflip),
+            dens_add: self.dens_add + next.dens_add,
+        }
+    }
+
+    /// Apply the map to a copy of `p`.
+    #[inline(always)]
+    pub fn apply(&self, p: &Particle<V>) -> Particle<V> {
+        let mut q = *p;
+        q.r = mul_elem(p.r, self.flip) + self.shift;
+        q.v = mul_elem(p.v, self.vflip);
+        q.vhat = mul_elem(p.vhat, self.vflip);
+        q.v0 = mul_elem(p.v0, self.vflip);
+        if p.iam == Kind::Sph {
+            q.dens += self.dens_add;
+        }
+        q
+    }
+}
+
+/// The operations that connect a sub-domain to its neighbours. Particles live in one array:
+/// the `n_local` owned particles first, then the ghosts this halo appended.
+pub trait Halo<V: Vector>: Send + Sync {
+    /// This process's rank and the number of ranks.
+    fn rank(&self) -> usize;
+    /// Number of ranks.
+    fn size(&self) -> usize;
+    /// The sub-domain [lower, upper] this rank owns.
+    fn sub_domain(&self) -> (V, V);
+    /// Forget the ghosts and move every particle of `particles` (locals only: the caller has
+    /// removed the ghosts) that left the sub-domain to where it belongs (wrap, reflect, or send to
+    /// its new owner; received particles are appended). `step` and `time` label a blow-up error.
+    fn migrate(
+        &mut self,
+        particles: &mut Vec<Particle<V>>,
+        step: u64,
+        time: f64,
+    ) -> Result<(), SimError>;
+    /// Append to `particles` (locals only) ghost copies of every particle within `margin` of a face
+    /// shared with a neighbour (including periodic and mirror images). Corners and edges are covered.
+    fn make_ghosts(&mut self, particles: &mut Vec<Particle<V>>, margin: f64);
+    /// Refresh every ghost from its owner (same list and order as `make_ghosts`), after the owners'
+    /// fields changed.
+    fn sync_ghosts(&mut self, particles: &mut [Particle<V>]);
+    /// Combine each ghost's contribution back into its owner with `add(owner, ghost)`.
+    fn reverse_sum(
+        &mut self,
+        particles: &mut [Particle<V>],
+        add: &(dyn Fn(&mut Particle<V>, &Particle<V>) + Sync),
+    );
+    /// Global minimum over ranks.
+    fn min_all(&self, x: f64) -> f64;
+    /// Global sums over ranks, element by element, in place.
+    fn sum_all(&self, xs: &mut [f64]);
+    /// Make a check collective: every rank gets its own error, and a rank whose check passed
+    /// gets [`SimError::OtherRank`] when any other rank's failed (so no rank waits forever in
+    /// the next exchange).
+    fn agree(&self, local: Result<(), SimError>) -> Result<(), SimError> {
+        let ok = if local.is_ok() { 1.0 } else { 0.0 };
+        if self.min_all(ok) < 1.0 {
+            local.and(Err(SimError::OtherRank))
+        } else {
+            local
+        }
+    }
+}
