@@ -3,10 +3,9 @@
 use crate::vector::Vector;
 
 /// What a particle is (the seed's `iam`). The integer values are those of the original code and
-/// are written to the `iam` array of every output file. Stored in 8 bytes so that a [`Particle`]
-/// has no padding (it travels between MPI ranks as plain bytes).
+/// are written to the `iam` array of every output file.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, Default)]
-#[repr(i64)]
+#[repr(i32)]
 pub enum Kind {
     /// A fluid particle: density by continuity, pressure and viscous forces, moves with v̂.
     #[default]

@@ -44,7 +44,9 @@ impl Transport for MpiTransport {
         out: &mut Vec<Particle<V>>,
     ) {
         let world = &self.world;
-        let bytes = wire::as_bytes(send);
+        let mut bytes = Vec::new();
+        wire::encode(send, &mut bytes);
+        let bytes = &bytes[..];
         mpi::request::scope(|scope| {
             let request = to.map(|r| {
                 world
@@ -55,7 +57,7 @@ impl Transport for MpiTransport {
                 let (got, _) = world
                     .process_at_rank(r as i32)
                     .receive_vec_with_tag::<u8>(tag);
-                wire::extend_from_bytes(out, &got);
+                wire::decode(&got, out);
             }
             if let Some(request) = request {
                 request.wait();

@@ -1,52 +1,89 @@
-//! Particles on the wire: a [`Particle`] travels between ranks as its own bytes. Every rank runs
-//! the same binary on the same kind of machine (an MPI job), and a particle has no padding (all
-//! its fields are 8-byte numbers; [`Kind`](sphdem_core::particle::Kind) is stored in 8 bytes), so
-//! the bytes of a valid particle are a valid particle again on arrival.
+//! Particles on the wire: the explicit little-endian encoding of a [`Particle`] that travels
+//! between ranks (every field, in a fixed order), rather than a copy of its memory (which the
+//! original did, original-behaviour.md section 7, item 13: it ties the message to one compiler's
+//! layout and copies padding).
 
-use sphdem_core::particle::Particle;
+use sphdem_core::particle::{Kind, Particle};
 use sphdem_core::vector::Vector;
-use std::mem::size_of;
 
-/// Size of a particle with no padding: nine vectors, seven scalars, kind and tag.
-const fn packed_size(ndim: usize) -> usize {
-    (9 * ndim + 9) * 8
+/// The vector fields of a particle, in wire order.
+fn vectors<V: Vector>(p: &mut Particle<V>) -> [&mut V; 9] {
+    [
+        &mut p.r,
+        &mut p.vhat,
+        &mut p.v,
+        &mut p.v0,
+        &mut p.f,
+        &mut p.fp,
+        &mut p.fv,
+        &mut p.fb,
+        &mut p.ff,
+    ]
 }
 
-fn assert_unpadded<V: Vector>() {
-    assert_eq!(
-        size_of::<Particle<V>>(),
-        packed_size(V::NDIM),
-        "Particle gained padding or a field: update sphdem-mpi/src/wire.rs"
-    );
+/// The scalar fields of a particle, in wire order.
+fn scalars<V: Vector>(p: &mut Particle<V>) -> [&mut f64; 7] {
+    [
+        &mut p.dens,
+        &mut p.mass,
+        &mut p.h,
+        &mut p.pdr2,
+        &mut p.dddt,
+        &mut p.press,
+        &mut p.colour,
+    ]
 }
 
-/// The bytes of `particles`.
-pub fn as_bytes<V: Vector>(particles: &[Particle<V>]) -> &[u8] {
-    assert_unpadded::<V>();
-    // SAFETY: Particle is repr(C), Copy and without padding (checked above), so every byte of
-    // the slice is initialised; the length is the slice's size in bytes.
-    unsafe {
-        std::slice::from_raw_parts(
-            particles.as_ptr().cast::<u8>(),
-            std::mem::size_of_val(particles),
-        )
+/// Bytes per particle: tag (8), kind (4), then the vectors and scalars as f64.
+pub const fn encoded_size(ndim: usize) -> usize {
+    8 + 4 + 8 * (9 * ndim + 7)
+}
+
+/// Append the encoding of `particles` to `out`.
+pub fn encode<V: Vector>(particles: &[Particle<V>], out: &mut Vec<u8>) {
+    out.reserve(particles.len() * encoded_size(V::NDIM));
+    for p in particles {
+        let mut p = *p;
+        out.extend_from_slice(&p.tag.to_le_bytes());
+        out.extend_from_slice(&(p.iam as i32).to_le_bytes());
+        for v in vectors(&mut p) {
+            for d in 0..V::NDIM {
+                out.extend_from_slice(&v.get(d).to_le_bytes());
+            }
+        }
+        for x in scalars(&mut p) {
+            out.extend_from_slice(&x.to_le_bytes());
+        }
     }
 }
 
-/// Append the particles whose bytes are `bytes` (made by [`as_bytes`] in the same program) to `out`.
-pub fn extend_from_bytes<V: Vector>(out: &mut Vec<Particle<V>>, bytes: &[u8]) {
-    assert_unpadded::<V>();
-    let size = size_of::<Particle<V>>();
+/// Append the particles encoded in `bytes` by [`encode`] (on any rank) to `out`.
+///
+/// Panics if `bytes` is not a whole number of particles of this dimension or holds an unknown
+/// kind: a message from another program, which an MPI job of one program never receives.
+pub fn decode<V: Vector>(bytes: &[u8], out: &mut Vec<Particle<V>>) {
+    let size = encoded_size(V::NDIM);
     assert_eq!(bytes.len() % size, 0, "a message holds whole particles");
-    let n = bytes.len() / size;
-    out.reserve(n);
-    // SAFETY: the capacity holds n more particles; the bytes are those of n valid particles of
-    // this program (as_bytes on another rank running the same binary), copied byte for byte into
-    // properly aligned storage before the length is extended.
-    unsafe {
-        let dst = out.as_mut_ptr().add(out.len()).cast::<u8>();
-        std::ptr::copy_nonoverlapping(bytes.as_ptr(), dst, bytes.len());
-        out.set_len(out.len() + n);
+    out.reserve(bytes.len() / size);
+    for chunk in bytes.chunks_exact(size) {
+        let mut words = chunk[12..]
+            .chunks_exact(8)
+            .map(|w| f64::from_le_bytes(w.try_into().expect("8-byte words")));
+        let code = i32::from_le_bytes(chunk[8..12].try_into().expect("4-byte kind"));
+        let mut p = Particle::<V> {
+            tag: u64::from_le_bytes(chunk[..8].try_into().expect("8-byte tag")),
+            iam: Kind::from_code(code).expect("a particle kind of this program"),
+            ..Default::default()
+        };
+        for v in vectors(&mut p) {
+            for d in 0..V::NDIM {
+                v.set(d, words.next().expect("encoded_size covers every field"));
+            }
+        }
+        for x in scalars(&mut p) {
+            *x = words.next().expect("encoded_size covers every field");
+        }
+        out.push(p);
     }
 }
 
@@ -54,23 +91,47 @@ pub fn extend_from_bytes<V: Vector>(out: &mut Vec<Particle<V>>, bytes: &[u8]) {
 mod tests {
     use super::*;
     use glam::{DVec2, DVec3};
-    use sphdem_core::particle::Kind;
     use sphdem_core::vector::Vec1;
 
-    fn round_trip<V: Vector>(r: V) {
-        let mut p = Particle::sph(42, r, r, 1000.0, 0.5, 0.1);
-        p.iam = Kind::DemBoundary;
-        p.colour = -3.0;
-        let ps = vec![p, Particle::default()];
+    /// A particle with every field different, so a field dropped or swapped on the wire shows.
+    fn distinct<V: Vector>(tag: u64) -> Particle<V> {
+        let mut p = Particle::<V> {
+            tag,
+            iam: Kind::DemBoundary,
+            ..Default::default()
+        };
+        let mut k = 0.5;
+        for v in vectors(&mut p) {
+            for d in 0..V::NDIM {
+                v.set(d, k);
+                k += 1.25;
+            }
+        }
+        for x in scalars(&mut p) {
+            *x = k;
+            k -= 3.5;
+        }
+        p
+    }
+
+    fn round_trip<V: Vector>() {
+        let ps = vec![
+            distinct::<V>(u64::MAX - 3),
+            Particle::default(),
+            distinct::<V>(7),
+        ];
+        let mut bytes = Vec::new();
+        encode(&ps, &mut bytes);
+        assert_eq!(bytes.len(), 3 * encoded_size(V::NDIM));
         let mut back = vec![Particle::default()];
-        extend_from_bytes(&mut back, as_bytes(&ps));
+        decode(&bytes, &mut back);
         assert_eq!(&back[1..], &ps[..]);
     }
 
     #[test]
-    fn particles_survive_the_wire_in_every_dimension() {
-        round_trip(Vec1(0.3));
-        round_trip(DVec2::new(0.3, -1.0));
-        round_trip(DVec3::new(0.3, -1.0, 2.5));
+    fn every_field_survives_the_wire_in_every_dimension() {
+        round_trip::<Vec1>();
+        round_trip::<DVec2>();
+        round_trip::<DVec3>();
     }
 }
