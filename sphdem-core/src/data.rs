@@ -66,6 +66,54 @@ impl<V: Vector> ParticleData<V> {
         &self.particles
     }
 
+    /// Owned particles followed by ghosts, mutably: for scatter-style loops that leave
+    /// contributions in ghosts, to be summed back with [`ParticleData::reverse_sum`].
+    pub fn all_mut(&mut self) -> &mut [Particle<V>] {
+        &mut self.particles
+    }
+
+    /// Sum what a scatter-style loop left in the ghosts back into their owners, with
+    /// `add(owner, ghost)` for every ghost (across ranks under MPI; a ghost of a ghost reaches the
+    /// owner through it), then refresh the ghosts from their owners.
+    ///
+    /// ```
+    /// use glam::DVec2;
+    /// use sphdem_core::prelude::*;
+    /// use sphdem_core::kernel::{Normalised, Wendland};
+    ///
+    /// // the density of a periodic lattice, scattered: each particle adds m W(r) to its neighbours,
+    /// // ghosts included; the ghosts' sums then go back to their owners
+    /// let bounds = Boundaries { lower: DVec2::ZERO, upper: DVec2::ONE, periodic: [true, true, false],
+    ///                           ghost: [0; 6], dens_drop: [0.0; 3] };
+    /// let lattice = (0..100).map(|i| {
+    ///     let r = DVec2::new((i % 10) as f64 + 0.5, (i / 10) as f64 + 0.5) * 0.1;
+    ///     Particle::sph(i as u64, r, DVec2::ZERO, 1.0, 10.0, 0.15)
+    /// }).collect();
+    /// let mut data = ParticleData::new(lattice, 2.0, Box::new(SerialHalo::new(bounds)), Globals::default());
+    /// data.rebuild().unwrap();
+    /// let w = |r: f64| <Wendland as Normalised<DVec2>>::w(r, 0.15);
+    /// let mut sums = vec![0.0; data.all().len()];
+    /// for i in 0..data.locals().len() {
+    ///     sums[i] += data.all()[i].mass * w(0.0);
+    ///     for n in data.neighbours(i) {
+    ///         sums[n.index] += data.all()[i].mass * w(n.r);
+    ///     }
+    /// }
+    /// for (p, s) in data.all_mut().iter_mut().zip(&sums) {
+    ///     p.dens = *s;
+    /// }
+    /// data.reverse_sum(|owner, ghost| owner.dens += ghost.dens);
+    /// for p in data.locals() {
+    ///     assert!((p.dens - 1000.0).abs() < 10.0, "{}", p.dens); // the gathered value, to 1 %
+    /// }
+    /// ```
+    pub fn reverse_sum(&mut self, add: impl Fn(&mut Particle<V>, &Particle<V>) + Sync) {
+        let t0 = Instant::now();
+        self.halo.reverse_sum(&mut self.particles, &add);
+        self.halo.sync_ghosts(&mut self.particles);
+        self.globals.timers.halo += t0.elapsed().as_secs_f64();
+    }
+
     /// The halo.
     pub fn halo(&self) -> &dyn Halo<V> {
         self.halo.as_ref()

@@ -1,0 +1,217 @@
+//! `mpirun -n P sphdem-mpi-check`: check the MPI halo of this installation on P ranks (any P).
+//!
+//! In a 2D and a 3D box (periodic along x, no-slip mirror walls along y, and in 3D periodic along
+//! z) with jittered lattice particles, every rank checks that
+//! - the density Σ_j m_j W(r_ij) that each particle gathers over its neighbours (ghosts included)
+//!   equals the one a serial run over the whole box gives it (so ghosts cover every face, edge and
+//!   corner, with the periodic and mirror images), and equals the sum its neighbours scatter into
+//!   it through the ghosts and [`reverse_sum`](sphdem_core::data::ParticleData::reverse_sum) (so
+//!   reverse sums reach their owners);
+//! - migration loses and duplicates nothing: after moving every particle by a displacement of up
+//!   to 0.3 sub-domain widths, the particle count and the sum and sum of squares of the tags over
+//!   all ranks are unchanged, and every particle lies in its rank's sub-domain.
+//!
+//! Prints one line per case on rank 0 and exits with status 1 on any mismatch.
+
+use sphdem_core::globals::Globals;
+use sphdem_core::halo::{Boundaries, SerialHalo};
+use sphdem_core::kernel::{CubicSpline, Normalised};
+use sphdem_core::particle::Particle;
+use sphdem_core::prelude::ParticleData;
+use sphdem_core::vector::Vector;
+use sphdem_mpi::decomposition::{choose_split, owner};
+use sphdem_mpi::mpi_halo::mpi_halo;
+use std::collections::HashMap;
+
+/// A reproducible deviate in [−1, 1) (SplitMix64).
+fn unit(mut z: u64) -> f64 {
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+}
+
+/// Check one box with `n` particles per side; returns what failed.
+fn check<V: Vector>(world: &mpi::topology::SimpleCommunicator, n: usize) -> Result<String, String>
+where
+    CubicSpline: Normalised<V>,
+{
+    use mpi::traits::Communicator;
+    let nd = V::NDIM;
+    let (rank, size) = (world.rank() as usize, world.size() as usize);
+    let bounds = Boundaries::<V> {
+        lower: V::ZERO,
+        upper: V::from_slice(&[1.0; 3]),
+        periodic: [true, false, true],
+        ghost: [0, 0, 2, 2, 0, 0],
+        dens_drop: [0.0; 3],
+    };
+    let split = choose_split(size, &vec![1.0; nd], &bounds.periodic[..nd]);
+    let psep = 1.0 / n as f64;
+    let h = 1.3 * psep;
+    let (lo, hi) = (vec![0.0; nd], vec![1.0; nd]);
+    let tags = 1..=n.pow(nd as u32) as u64;
+    let all: Vec<Particle<V>> = tags
+        .map(|tag| {
+            let mut r = V::ZERO;
+            let mut rest = tag - 1;
+            for d in 0..nd {
+                let x = (rest % n as u64) as f64 + 0.5 + 0.3 * unit(tag * 3 + d as u64);
+                r.set(d, x * psep);
+                rest /= n as u64;
+            }
+            Particle::sph(tag, r, V::ZERO, 1.0, psep.powi(nd as i32), h)
+        })
+        .collect();
+    let w = |r: f64| <CubicSpline as Normalised<V>>::w(r, h);
+    let gather = |data: &ParticleData<V>| -> Vec<f64> {
+        (0..data.locals().len())
+            .map(|i| {
+                let own = data.all()[i].mass * w(0.0);
+                own + data.neighbours(i).map(|b| b.p.mass * w(b.r)).sum::<f64>()
+            })
+            .collect()
+    };
+    // the reference: one process over the whole box, by tag
+    let serial_halo = SerialHalo::new(bounds.clone());
+    let mut serial = ParticleData::new(all.clone(), 2.0, Box::new(serial_halo), Globals::default());
+    serial.rebuild().map_err(|e| e.to_string())?;
+    let reference: HashMap<u64, f64> = serial
+        .locals()
+        .iter()
+        .map(|p| p.tag)
+        .zip(gather(&serial))
+        .collect();
+    let lattice: Vec<Particle<V>> = all
+        .into_iter()
+        .filter(|p| owner(&lo, &hi, &split, &p.r.to_xyz()[..nd]) == rank)
+        .collect();
+    let halo = mpi_halo(world.duplicate(), bounds, &split);
+    let mut data = ParticleData::new(lattice, 2.0, Box::new(halo), Globals::default());
+    data.rebuild().map_err(|e| e.to_string())?;
+
+    // gathered against the serial run, and against scattered
+    let nl = data.locals().len();
+    let gathered = gather(&data);
+    let off_serial = data
+        .locals()
+        .iter()
+        .zip(&gathered)
+        .map(|(p, g)| (g - reference[&p.tag]).abs() / g)
+        .fold(0.0, f64::max);
+    let off_serial = -data.halo().min_all(-off_serial);
+    if off_serial > 1e-12 {
+        return Err(format!(
+            "gathered densities differ from the serial run's by {off_serial:.3e}"
+        ));
+    }
+    let mut scattered = vec![0.0; data.all().len()];
+    for (i, s) in scattered.iter_mut().enumerate().take(nl) {
+        *s = data.all()[i].mass * w(0.0);
+    }
+    for i in 0..nl {
+        let m = data.all()[i].mass;
+        for b in data.neighbours(i) {
+            scattered[b.index] += m * w(b.r);
+        }
+    }
+    for (p, s) in data.all_mut().iter_mut().zip(&scattered) {
+        p.colour = *s;
+    }
+    data.reverse_sum(|owner, ghost| owner.colour += ghost.colour);
+    let worst = data
+        .locals()
+        .iter()
+        .zip(&gathered)
+        .map(|(p, g)| (p.colour - g).abs() / g)
+        .fold(0.0, f64::max);
+    let worst = -data.halo().min_all(-worst);
+    if worst > 1e-12 {
+        return Err(format!(
+            "scattered and gathered densities differ by {worst:.3e}"
+        ));
+    }
+
+    // migration: a shift of up to 0.3 sub-domain widths along every axis
+    let moment = |data: &ParticleData<V>| {
+        let mut s = [0.0, 0.0, 0.0];
+        for p in data.locals() {
+            s[0] += 1.0;
+            s[1] += p.tag as f64;
+            s[2] += (p.tag as f64).powi(2);
+        }
+        data.halo().sum_all(&mut s);
+        s
+    };
+    let before = moment(&data);
+    let width: Vec<f64> = (0..nd).map(|d| 1.0 / split[d] as f64).collect();
+    for p in data.locals_mut() {
+        for d in 0..nd {
+            let x = p.r.get(d) + 0.3 * width[d] * unit(p.tag * 7 + d as u64);
+            p.r.set(d, x);
+        }
+    }
+    data.rebuild().map_err(|e| e.to_string())?;
+    let after = moment(&data);
+    if before != after {
+        return Err(format!(
+            "migration changed (count, Σtag, Σtag²) from {before:?} to {after:?}"
+        ));
+    }
+    let (sub_lo, sub_hi) = data.halo().sub_domain();
+    let stray = data
+        .locals()
+        .iter()
+        .filter(|p| (0..nd).any(|d| !(sub_lo.get(d)..=sub_hi.get(d)).contains(&p.r.get(d))));
+    let stray = stray.count() as f64;
+    let mut strays = [stray];
+    data.halo().sum_all(&mut strays);
+    if strays[0] > 0.0 {
+        return Err(format!(
+            "{} particles outside their rank's sub-domain",
+            strays[0]
+        ));
+    }
+    Ok(format!(
+        "{nd}D, {} particles, split {}: densities equal the serial run's to {off_serial:.1e}, \
+         reverse sums to {worst:.1e}; migration kept every particle once",
+        before[0],
+        split
+            .iter()
+            .map(usize::to_string)
+            .collect::<Vec<_>>()
+            .join("x")
+    ))
+}
+
+fn main() {
+    use mpi::traits::Communicator;
+    let Some((universe, _)) = mpi::initialize_with_threading(mpi::Threading::Funneled) else {
+        eprintln!("sphdem-mpi-check: error: MPI could not be initialised");
+        std::process::exit(1);
+    };
+    let world = universe.world();
+    let results = [
+        check::<glam::DVec2>(&world, 40),
+        check::<glam::DVec3>(&world, 14),
+    ];
+    let mut failed = false;
+    for r in results {
+        match r {
+            Ok(line) if world.rank() == 0 => println!("sphdem-mpi-check: ok: {line}"),
+            Ok(_) => {}
+            // every check is collective, so every rank has the same verdict: rank 0 prints it
+            Err(e) => {
+                if world.rank() == 0 {
+                    eprintln!("sphdem-mpi-check: error: {e}");
+                }
+                failed = true;
+            }
+        }
+    }
+    drop(universe);
+    if failed {
+        std::process::exit(1);
+    }
+}

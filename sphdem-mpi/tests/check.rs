@@ -1,0 +1,27 @@
+//! `sphdem-mpi-check` on 1, 2, 3, 4 and 8 ranks (8 gives a 2×2×2 split in 3D, so every face,
+//! edge and corner neighbour of a rank is another rank): ghosts against the serial run, reverse
+//! sums, migration. Needs `--features mpi` and mpirun.
+#![cfg(feature = "mpi")]
+
+use sphdem_mpi::launcher::{mpirun, output_within};
+use std::path::Path;
+use std::time::Duration;
+
+#[test]
+fn halo_checks_pass_on_every_number_of_ranks() {
+    for ranks in [1, 2, 3, 4, 8] {
+        let mut c = mpirun(ranks, 1, Path::new(env!("CARGO_BIN_EXE_sphdem-mpi-check")));
+        let out = output_within(&mut c, Duration::from_secs(300)).expect("mpirun runs");
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success(),
+            "{ranks} ranks:\n{text}\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert_eq!(
+            text.lines().filter(|l| l.contains(": ok:")).count(),
+            2,
+            "{text}"
+        );
+    }
+}
