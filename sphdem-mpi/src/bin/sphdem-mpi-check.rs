@@ -145,10 +145,9 @@ where
         s
     };
     let before = moment(&data);
-    let width: Vec<f64> = (0..nd).map(|d| 1.0 / split[d] as f64).collect();
     for p in data.locals_mut() {
-        for d in 0..nd {
-            let x = p.r.get(d) + 0.3 * width[d] * unit(p.tag * 7 + d as u64);
+        for (d, &n) in split.iter().enumerate() {
+            let x = p.r.get(d) + 0.3 / n as f64 * unit(p.tag * 7 + d as u64);
             p.r.set(d, x);
         }
     }
