@@ -20,6 +20,7 @@ pub mod kernel;
 pub mod neighbours;
 pub mod params;
 pub mod particle;
+pub mod random;
 pub mod scheme;
 pub mod sph;
 pub mod timestep;

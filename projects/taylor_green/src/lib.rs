@@ -16,6 +16,7 @@ use custom_constants::*;
 use sphdem_core::hooks::{CustomOutput, CustomSim};
 use sphdem_core::params::Params;
 use sphdem_core::prelude::{if_sph, Globals, Particle, ParticleData, Scheme};
+use sphdem_core::random::unit_deviate;
 use sphdem_core::vector::Vector;
 
 #[cfg(all(feature = "VISC_MONAGHAN", feature = "VISC_MORRIS"))]
@@ -142,15 +143,6 @@ pub fn exact_decay(t: f64, nu: f64) -> f64 {
     (-8.0 * PI * PI * nu * t).exp()
 }
 
-/// A reproducible uniform deviate in [−1, 1) from a particle index (SplitMix64).
-fn hash_unit(mut z: u64) -> f64 {
-    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^= z >> 31;
-    (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-}
-
 /// The initial particles: a regular NX×NY lattice with the exact velocity (seed section 3.2.1),
 /// optionally displaced by up to `noise`·PSEP in each direction and moving with (U, U) = `advect`.
 pub fn initial_particles(case: &Case) -> Vec<Particle<Vect>> {
@@ -166,7 +158,8 @@ pub fn initial_particles(case: &Case) -> Vec<Particle<Vect>> {
                 (j as f64 + 0.5) * dx + RMIN[1],
             );
             if case.noise > 0.0 {
-                r += Vect::new(hash_unit(2 * tag), hash_unit(2 * tag + 1)) * (case.noise * dx);
+                r +=
+                    Vect::new(unit_deviate(2 * tag), unit_deviate(2 * tag + 1)) * (case.noise * dx);
                 r = Vect::new(r.x.rem_euclid(1.0), r.y.rem_euclid(1.0));
             }
             let v = exact_velocity(r, 0.0, nu) + Vect::splat(case.advect);

@@ -18,19 +18,11 @@ use sphdem_core::halo::{Boundaries, SerialHalo};
 use sphdem_core::kernel::{CubicSpline, Normalised};
 use sphdem_core::particle::Particle;
 use sphdem_core::prelude::ParticleData;
+use sphdem_core::random::unit_deviate;
 use sphdem_core::vector::Vector;
 use sphdem_mpi::decomposition::{choose_split, owner};
 use sphdem_mpi::mpi_halo::mpi_halo;
 use std::collections::HashMap;
-
-/// A reproducible deviate in [−1, 1) (SplitMix64).
-fn unit(mut z: u64) -> f64 {
-    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^= z >> 31;
-    (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-}
 
 /// Check one box with `n` particles per side; returns what failed.
 fn check<V: Vector>(world: &mpi::topology::SimpleCommunicator, n: usize) -> Result<String, String>
@@ -57,7 +49,7 @@ where
             let mut r = V::ZERO;
             let mut rest = tag - 1;
             for d in 0..nd {
-                let x = (rest % n as u64) as f64 + 0.5 + 0.3 * unit(tag * 3 + d as u64);
+                let x = (rest % n as u64) as f64 + 0.5 + 0.3 * unit_deviate(tag * 3 + d as u64);
                 r.set(d, x * psep);
                 rest /= n as u64;
             }
@@ -147,7 +139,7 @@ where
     let before = moment(&data);
     for p in data.locals_mut() {
         for (d, &n) in split.iter().enumerate() {
-            let x = p.r.get(d) + 0.3 / n as f64 * unit(p.tag * 7 + d as u64);
+            let x = p.r.get(d) + 0.3 / n as f64 * unit_deviate(p.tag * 7 + d as u64);
             p.r.set(d, x);
         }
     }
