@@ -66,6 +66,25 @@ impl Processes {
         }
     }
 
+    /// The lowest rank for which `failed` is true, if any (collective: every rank must call it).
+    pub fn first_failure(&self, failed: bool) -> Option<usize> {
+        let mine = if failed { self.rank } else { self.size };
+        #[cfg(feature = "mpi")]
+        let first = {
+            use mpi::traits::CommunicatorCollectives;
+            let mut first = mine as u64;
+            self.universe.world().all_reduce_into(
+                &(mine as u64),
+                &mut first,
+                mpi::collective::SystemOperation::min(),
+            );
+            first as usize
+        };
+        #[cfg(not(feature = "mpi"))]
+        let first = mine;
+        (first < self.size).then_some(first)
+    }
+
     /// Wait until every rank gets here.
     pub fn barrier(&self) {
         #[cfg(feature = "mpi")]

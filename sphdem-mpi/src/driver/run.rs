@@ -5,7 +5,10 @@ use super::{DriverError, Processes, Progress};
 use crate::decomposition::{owner, split_domain};
 use sphdem_core::diagnostics::{summarise, summarise_local};
 use sphdem_core::error::SimError;
+use sphdem_core::globals::Globals;
 use sphdem_core::hooks::{CustomOutput, CustomSim};
+use sphdem_core::params::Params;
+use sphdem_core::particle::Particle;
 use sphdem_core::prelude::Simulation;
 use sphdem_core::scheme::Scheme;
 use sphdem_core::vector::Vector;
@@ -241,14 +244,17 @@ pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     let result = run_on::<S, H>(&processes, args, make_hooks);
     match result {
         Err(e) if processes.size() > 1 => {
-            if !matches!(
+            // every rank gets here (all failures are agreed); of those that failed on their own
+            // account the lowest reports (rank 0 when every rank found the same error)
+            let own = !matches!(
                 e,
                 DriverError::Reported | DriverError::Sim(SimError::OtherRank)
-            ) {
+            );
+            if processes.first_failure(own) == Some(processes.rank()) {
                 eprintln!("run: error: {e}");
             }
-            // every rank gets here (all failures are agreed), and none exits before the message
-            // is out: mpirun stops the job at the first rank that exits with an error
+            // no rank exits before the message is out: mpirun stops the job at the first rank
+            // that exits with an error
             processes.barrier();
             Err(DriverError::Reported)
         }
@@ -262,12 +268,7 @@ fn run_on<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     make_hooks: impl FnOnce(&sphdem_core::params::Params) -> H,
 ) -> Result<RunReport, DriverError> {
     let rank = processes.rank();
-    // Until the simulation exists every rank checks the same files and gets the same error:
-    // rank 0 reports it, the others stay quiet.
-    let (mut sim, split) = start::<S>(args, processes).map_err(|e| match e {
-        _ if rank == 0 => e,
-        _ => DriverError::Reported,
-    })?;
+    let (mut sim, split) = start::<S>(args, processes)?;
     let params = sim.params.clone();
     let hooks = &mut make_hooks(&params);
     let quiet = args.quiet || rank != 0;
@@ -360,12 +361,15 @@ fn run_on<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     Ok(report)
 }
 
-/// Read this rank's particles from the restart (whatever number of ranks wrote it) and build the
-/// simulation; returns it with the split of the box over the ranks.
-fn start<S: Scheme>(
+/// What a rank starts from: its particles, the parameters, the globals and the split.
+type Input<V> = (Vec<Particle<V>>, Params, Globals, Vec<usize>);
+
+/// Read this rank's particles from the restart (whatever number of ranks wrote it), with the
+/// parameters and globals of the run and the split of the box over the ranks.
+fn read_input<S: Scheme>(
     args: &RunArgs,
     processes: &Processes,
-) -> Result<(Simulation<S>, Vec<usize>), DriverError> {
+) -> Result<Input<S::V>, DriverError> {
     let input = check_names(args)?;
     let first = read_restart::<S::V>(&input)?;
     let bounds = first.params.boundaries::<S::V>();
@@ -397,7 +401,21 @@ fn start<S: Scheme>(
     if let Some(n) = S::NSTEP_OVERIDE {
         globals.step = n;
     }
+    Ok((restart.particles, params, globals, split))
+}
+
+/// Read the input ([`read_input`]) and build the simulation; collective.
+fn start<S: Scheme>(
+    args: &RunArgs,
+    processes: &Processes,
+) -> Result<(Simulation<S>, Vec<usize>), DriverError> {
+    let input = read_input::<S>(args, processes);
+    // a rank that cannot read its input stops every rank before the first exchange
+    if processes.first_failure(input.is_err()).is_some() {
+        return Err(input.err().unwrap_or(DriverError::Sim(SimError::OtherRank)));
+    }
+    let (particles, params, globals, split) = input?;
     let halo = processes.halo(params.boundaries::<S::V>(), &split);
-    let sim = Simulation::<S>::new(restart.particles, params, globals, halo)?;
+    let sim = Simulation::<S>::new(particles, params, globals, halo)?;
     Ok((sim, split))
 }
