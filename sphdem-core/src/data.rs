@@ -363,12 +363,26 @@ impl<V: Vector> ParticleData<V> {
         self.globals.timers.halo += t0.elapsed().as_secs_f64();
         let ps = &self.particles;
         self.grid.fill(ps.len(), |i| (ps[i].r, ps[i].h));
-        self.lists
-            .build(&self.grid, self.n_local, |i| ps[i].r, reach);
+        self.lists.build(
+            &self.grid,
+            self.n_local,
+            |i| ps[i].r,
+            |j| canonical(&ps[j as usize]),
+            reach,
+        );
         self.r_build.clear();
         self.r_build.extend(ps[..self.n_local].iter().map(|p| p.r));
         Ok(())
     }
+}
+
+/// The order of a particle's neighbours in every sum: by tag, and for images of one particle
+/// (periodic or mirror ghosts) by position. It depends on nothing but the particles' state, so
+/// every sum adds the same terms in the same order on any number of threads and ranks, and the
+/// results are bit-identical whatever the decomposition.
+#[inline(always)]
+fn canonical<V: Vector>(p: &Particle<V>) -> (u64, [u64; 3]) {
+    (p.tag, p.r.to_xyz().map(f64::to_bits))
 }
 
 impl<V: Vector> Located<V> for Particle<V> {

@@ -202,13 +202,16 @@ pub struct VerletLists {
 
 impl VerletLists {
     /// Build the lists of the first `n` points from the filled `grid`: all entries within
-    /// `radius` of point i (itself excluded). Candidates keep the grid's cell order. Two parallel
-    /// passes: count, then fill each particle's own slice.
-    pub fn build<V: Vector>(
+    /// `radius` of point i (itself excluded), each list sorted by `key` of the candidate (so a
+    /// key that depends only on a point's identity and position makes the order of every
+    /// neighbour sum independent of how the points are numbered, stored or split into
+    /// sub-domains). Two parallel passes: count, then fill and sort each particle's own slice.
+    pub fn build<V: Vector, K: Ord>(
         &mut self,
         grid: &CellGrid<V>,
         n: usize,
         point: impl Fn(usize) -> V + Sync,
+        key: impl Fn(u32) -> K + Sync,
         radius: f64,
     ) {
         use rayon::prelude::*;
@@ -252,6 +255,7 @@ impl VerletLists {
                 out[k] = j;
                 k += 1;
             });
+            out.sort_unstable_by_key(|&j| key(j));
         });
     }
 

@@ -1,9 +1,8 @@
 //! The Poiseuille channel under `mpirun` (build with `--features mpi`): no-slip mirror walls on 2
 //! ranks, cut across the channel (each rank owns one wall and its mirror ghosts) and along it (both
 //! ranks own a stretch of both walls, and the mirror images of the ghosts from the other rank
-//! fill the corners). The fields must equal the serial run's to round-off; the bound is that of
-//! taylor_green's MPI tests (measured here after the ~100 steps to t = 0.2: |Δr| ≤ 4.4e-16,
-//! |Δv| ≤ 2.2e-15, |Δρ| ≤ 4.6e-13 on both splits).
+//! fill the corners). The runs must be bit-identical to the serial one (see taylor_green's MPI
+//! tests for why that is the bound).
 #![cfg(feature = "mpi")]
 
 use poiseuille::custom_constants::{BODY_FORCE, VISCOSITY};
@@ -54,7 +53,8 @@ fn walls_on_two_ranks_match_the_serial_run() {
     };
     let serial = base("serial");
     run(1, "1,1", &serial);
-    let reference = read_restart_all::<glam::DVec2>(&serial, 2).unwrap();
+    let mut reference = read_restart_all::<glam::DVec2>(&serial, 2).unwrap();
+    reference.particles.sort_by_key(|p| p.tag);
     let t = reference.globals.time;
     // the flow has started (accuracy against the series is tests/tests/poiseuille.rs's job)
     let exact = exact_velocity(0.5, t, BODY_FORCE, VISCOSITY);
@@ -70,17 +70,17 @@ fn walls_on_two_ranks_match_the_serial_run() {
     for split in ["1,2", "2,1"] {
         let out = base(&format!("split{}", split.replace(',', "x")));
         run(2, split, &out);
-        let r = read_restart_all::<glam::DVec2>(&out, 2).unwrap();
-        assert_eq!(r.globals.step, reference.globals.step);
+        let mut r = read_restart_all::<glam::DVec2>(&out, 2).unwrap();
+        assert_eq!(r.globals, reference.globals);
         assert!(
             r.particles.iter().all(|p| (0.0..=1.0).contains(&p.r.y)),
             "a particle left the channel"
         );
         let dev = compare_by_tag(&reference.particles, &r.particles).unwrap();
-        eprintln!("split {split}: {dev:?}");
+        r.particles.sort_by_key(|p| p.tag);
         assert!(
-            dev.position < 1e-10 && dev.velocity < 1e-10 && dev.density < 1e-7,
-            "split {split}: {dev:?}"
+            r.particles == reference.particles,
+            "split {split}: not bit-identical ({dev:?})"
         );
     }
 }

@@ -2,15 +2,13 @@
 //! with every split, a restart continued on another number of ranks, and a uniform flow that
 //! carries many particles across rank boundaries in every step.
 //!
-//! The bound: ranks change only the order in which a particle's neighbour sums are added (the
-//! neighbour lists are built per sub-domain), so the runs differ by round-off, amplified by the
-//! flow. Measured after 57 steps (t = 0.08), against the serial run: |Δr| ≤ 2.7e-15,
-//! |Δv| ≤ 2.0e-14 (velocity scale 1), |Δρ| ≤ 1.2e-12 (ρ = 1000) on every split. A serial run whose
-//! initial positions are moved by 2.5e-16 deviates from the unmoved one by as much (3.6e-15,
-//! 2.7e-14, 1.3e-12): this is round-off, which the instability of the start lattice then grows
-//! to 1e-9 by t = 0.16 in both comparisons alike. Asserted at t = 0.08: 1e-10 in r and v, 1e-7 in ρ,
-//! ten thousand times the measured round-off and far below the effect of a real fault (a missing
-//! ghost or a wrong transform changes v by 1e-3 or more within one step).
+//! The bound is none: every neighbour sum adds its terms in one canonical order (by tag, then
+//! position; `ParticleData::rebuild`), the ghosts' positions are computed by the same sequence of
+//! transforms whatever the split, and the reductions that steer the run (timestep, rebuild
+//! trigger) are minima and maxima, so a run is bit-identical on any number of ranks. Before the
+//! canonical order the splits differed from the serial run by |Δv| ≈ 2e-14 after 57 steps (as
+//! much as a 2.5e-16 shift of the start positions), growing to 1e-9 by t = 0.16 through the
+//! instability of the start lattice: exact equality is the only bound that stays meaningful.
 #![cfg(feature = "mpi")]
 
 use sphdem_core::diagnostics::compare_by_tag;
@@ -75,16 +73,17 @@ fn output_tags(out: &str, k: u64, ranks: usize) -> Vec<i64> {
 }
 
 fn assert_same_state(a: &str, b: &str, step: u64) {
-    let ra = read_restart_all::<glam::DVec2>(a, step).unwrap();
-    let rb = read_restart_all::<glam::DVec2>(b, step).unwrap();
-    assert_eq!(
-        ra.globals.step, rb.globals.step,
-        "{a} and {b}: same number of steps"
-    );
+    let sorted = |base: &str| {
+        let mut r = read_restart_all::<glam::DVec2>(base, step).unwrap();
+        r.particles.sort_by_key(|p| p.tag);
+        r
+    };
+    let (ra, rb) = (sorted(a), sorted(b));
+    assert_eq!(ra.globals, rb.globals, "{a} and {b}: time, step, dt");
     let dev = compare_by_tag(&ra.particles, &rb.particles).unwrap();
     assert!(
-        dev.position < 1e-10 && dev.velocity < 1e-10 && dev.density < 1e-7,
-        "{a} against {b}: {dev:?}"
+        ra.particles == rb.particles,
+        "{a} against {b}: not bit-identical ({dev:?})"
     );
 }
 
@@ -123,14 +122,18 @@ fn restart_written_on_4_ranks_continues_on_2_and_1() {
     let dir = fresh_dir("restart");
     let init = base(&dir, "tg");
     setup(&init, &[]);
-    let whole = base(&dir, "whole");
-    run(1, None, &init, 0, &whole, 0.08);
+    // the reference: one rank, to output 2 (a restart), then on from it to output 4
+    let serial_first = base(&dir, "serial_first");
+    run(1, None, &init, 0, &serial_first, 0.04);
+    let serial_second = base(&dir, "serial_second");
+    run(1, None, &serial_first, 2, &serial_second, 0.08);
     let first = base(&dir, "first");
     run(4, None, &init, 0, &first, 0.04);
+    assert_same_state(&serial_first, &first, 2);
     for ranks in [2, 1] {
         let second = base(&dir, &format!("second{ranks}"));
         run(ranks, None, &first, 2, &second, 0.08);
-        assert_same_state(&whole, &second, 4);
+        assert_same_state(&serial_second, &second, 4);
     }
 }
 
@@ -149,6 +152,9 @@ fn uniform_flow_through_rank_boundaries_loses_and_duplicates_nothing() {
     assert_same_state(&serial, &out, 4);
     let more = base(&dir, "more");
     run(4, Some("2,2"), &out, 4, &more, 0.3);
+    let serial_more = base(&dir, "serial_more");
+    run(1, None, &serial, 4, &serial_more, 0.3);
+    assert_same_state(&serial_more, &more, 15);
     let all: Vec<i64> = (1..=1600).collect();
     for k in 0..=4 {
         assert_eq!(output_tags(&out, k, 4), all, "output {k}");

@@ -3,10 +3,11 @@
 //! In a 2D and a 3D box (periodic along x, no-slip mirror walls along y, and in 3D periodic along
 //! z) with jittered lattice particles, every rank checks that
 //! - the density Σ_j m_j W(r_ij) that each particle gathers over its neighbours (ghosts included)
-//!   equals the one a serial run over the whole box gives it (so ghosts cover every face, edge and
-//!   corner, with the periodic and mirror images), and equals the sum its neighbours scatter into
-//!   it through the ghosts and [`reverse_sum`](sphdem_core::data::ParticleData::reverse_sum) (so
-//!   reverse sums reach their owners);
+//!   is bit-identical to the one a serial run over the whole box gives it (so ghosts cover every
+//!   face, edge and corner, with the periodic and mirror images, and neighbour sums run in the
+//!   same order), and equals to round-off the sum its neighbours scatter into it through the
+//!   ghosts and [`reverse_sum`](sphdem_core::data::ParticleData::reverse_sum) (so reverse sums
+//!   reach their owners; scattered sums add in another order);
 //! - migration loses and duplicates nothing: after moving every particle by a displacement of up
 //!   to 0.3 sub-domain widths, the particle count and the sum and sum of squares of the tags over
 //!   all ranks are unchanged, and every particle lies in its rank's sub-domain.
@@ -93,9 +94,10 @@ where
         .map(|(p, g)| (g - reference[&p.tag]).abs() / g)
         .fold(0.0, f64::max);
     let off_serial = -data.halo().min_all(-off_serial);
-    if off_serial > 1e-12 {
+    if off_serial != 0.0 {
         return Err(format!(
-            "gathered densities differ from the serial run's by {off_serial:.3e}"
+            "gathered densities differ from the serial run's by {off_serial:.3e} (they must be \
+             bit-identical)"
         ));
     }
     let mut scattered = vec![0.0; data.all().len()];
@@ -165,8 +167,8 @@ where
         ));
     }
     Ok(format!(
-        "{nd}D, {} particles, split {}: densities equal the serial run's to {off_serial:.1e}, \
-         reverse sums to {worst:.1e}; migration kept every particle once",
+        "{nd}D, {} particles, split {}: densities bit-identical to the serial run's, \
+         reverse sums equal to {worst:.1e}; migration kept every particle once",
         before[0],
         split
             .iter()
