@@ -363,13 +363,11 @@ impl<V: Vector> ParticleData<V> {
         self.globals.timers.halo += t0.elapsed().as_secs_f64();
         let ps = &self.particles;
         self.grid.fill(ps.len(), |i| (ps[i].r, ps[i].h));
-        self.lists.build(
-            &self.grid,
-            self.n_local,
-            |i| ps[i].r,
-            |j| canonical(&ps[j as usize]),
-            reach,
-        );
+        // the grid's cells are global, so with a canonical order within each cell every
+        // neighbour list, and every sum over it, runs in the same order on any decomposition
+        self.grid.sort_within_cells(|i| canonical(&ps[i as usize]));
+        self.lists
+            .build(&self.grid, self.n_local, |i| ps[i].r, reach);
         self.r_build.clear();
         self.r_build.extend(ps[..self.n_local].iter().map(|p| p.r));
         Ok(())

@@ -21,11 +21,14 @@ pub struct Entry<V: Vector> {
     pub index: u32,
 }
 
-/// A regular grid of cells over a box, with entries sorted by cell.
+/// A regular grid of cells over a box, with entries sorted by cell. Cells are anchored at the
+/// origin (cell k of axis d spans [k·side, (k+1)·side)), so a position falls in the same global
+/// cell whatever box the grid covers: the cell order is the same on every rank.
 #[derive(Clone, Debug, Default)]
 pub struct CellGrid<V: Vector> {
-    lower: V,
     inv_cell: f64,
+    /// Global index of the first cell along each axis.
+    offset: [i64; 3],
     dims: [usize; 3],
     cell_start: Vec<u32>,
     entries: Vec<Entry<V>>,
@@ -33,24 +36,18 @@ pub struct CellGrid<V: Vector> {
 }
 
 impl<V: Vector> CellGrid<V> {
-    /// Lay out cells of side at least `cell_size` over the box [lower, upper].
+    /// Lay out the cells of side `cell_size` (anchored at the origin) that cover the box
+    /// [lower, upper].
     pub fn reshape(&mut self, lower: V, upper: V, cell_size: f64) {
-        let mut dims = [1usize; 3];
-        for (d, n) in dims.iter_mut().enumerate().take(V::NDIM) {
-            let len = upper.get(d) - lower.get(d);
-            *n = ((len / cell_size).floor() as usize).max(1);
+        self.inv_cell = 1.0 / cell_size;
+        self.offset = [0; 3];
+        self.dims = [1; 3];
+        for d in 0..V::NDIM {
+            let first = (lower.get(d) * self.inv_cell).floor() as i64;
+            let last = (upper.get(d) * self.inv_cell).floor() as i64;
+            self.offset[d] = first;
+            self.dims[d] = (last - first + 1).max(1) as usize;
         }
-        // Cells are cubes: use the largest side that fits `cell_size` on every axis.
-        let side = (0..V::NDIM)
-            .map(|d| (upper.get(d) - lower.get(d)) / dims[d] as f64)
-            .fold(f64::INFINITY, f64::min)
-            .max(cell_size);
-        for (d, n) in dims.iter_mut().enumerate().take(V::NDIM) {
-            *n = (((upper.get(d) - lower.get(d)) / side).ceil() as usize).max(1);
-        }
-        self.lower = lower;
-        self.inv_cell = 1.0 / side;
-        self.dims = dims;
     }
 
     /// Integer cell coordinates of a position, clamped into the grid.
@@ -58,8 +55,8 @@ impl<V: Vector> CellGrid<V> {
     fn coords(&self, r: V) -> [usize; 3] {
         let mut c = [0usize; 3];
         for (d, cd) in c.iter_mut().enumerate().take(V::NDIM) {
-            let x = ((r.get(d) - self.lower.get(d)) * self.inv_cell).floor();
-            *cd = (x.max(0.0) as usize).min(self.dims[d] - 1);
+            let k = (r.get(d) * self.inv_cell).floor() as i64 - self.offset[d];
+            *cd = k.clamp(0, self.dims[d] as i64 - 1) as usize;
         }
         c
     }
@@ -123,7 +120,7 @@ impl<V: Vector> CellGrid<V> {
 
     /// Order the entries within each cell by `key(index)`, so the cell order no longer depends on
     /// the order the points were given in.
-    pub fn sort_within_cells(&mut self, key: impl Fn(u32) -> u64) {
+    pub fn sort_within_cells<K: Ord>(&mut self, key: impl Fn(u32) -> K) {
         for c in 0..self.num_cells() {
             let (a, b) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
             if b - a > 1 {
@@ -202,16 +199,13 @@ pub struct VerletLists {
 
 impl VerletLists {
     /// Build the lists of the first `n` points from the filled `grid`: all entries within
-    /// `radius` of point i (itself excluded), each list sorted by `key` of the candidate (so a
-    /// key that depends only on a point's identity and position makes the order of every
-    /// neighbour sum independent of how the points are numbered, stored or split into
-    /// sub-domains). Two parallel passes: count, then fill and sort each particle's own slice.
-    pub fn build<V: Vector, K: Ord>(
+    /// `radius` of point i (itself excluded), in the grid's order (cells row by row, then the
+    /// order within each cell). Two parallel passes: count, then fill each particle's own slice.
+    pub fn build<V: Vector>(
         &mut self,
         grid: &CellGrid<V>,
         n: usize,
         point: impl Fn(usize) -> V + Sync,
-        key: impl Fn(u32) -> K + Sync,
         radius: f64,
     ) {
         use rayon::prelude::*;
@@ -255,7 +249,6 @@ impl VerletLists {
                 out[k] = j;
                 k += 1;
             });
-            out.sort_unstable_by_key(|&j| key(j));
         });
     }
 
