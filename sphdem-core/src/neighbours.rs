@@ -1,6 +1,7 @@
 //! Cell-grid neighbour search (original-behaviour.md section 3, "Cell grid"), generic over NDIM.
 //!
-//! Space is cut into cubic cells of side ≥ the list radius. Every particle (local or ghost) gets an
+//! Space is cut into cubic cells whose side is the list radius, anchored at the origin (so a
+//! position is in the same cell on every rank). Every particle (local or ghost) gets an
 //! [`Entry`] (position, h, index) in one array sorted by cell with a counting sort, so the
 //! candidates of a particle are the 3^d surrounding cells and, because cells are numbered with x
 //! fastest, the three cells of each x-row are one contiguous slice: 1 slice in 1D, 3 in 2D, 9 in 3D.

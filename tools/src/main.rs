@@ -84,6 +84,9 @@ enum Command {
         /// Steps per run (about)
         #[arg(long, default_value_t = 50)]
         steps: usize,
+        /// Runs of each rank count (interleaved; the fastest counts)
+        #[arg(long, default_value_t = 3)]
+        repeat: usize,
         /// Directory for the runs and the CSV
         #[arg(long, default_value = "scale")]
         dir: PathBuf,
@@ -568,8 +571,9 @@ fn main() {
             nx,
             ranks,
             steps,
+            repeat,
             dir,
-        } => scale::scale(*nx, ranks, *steps, dir),
+        } => scale::scale(*nx, ranks, *steps, *repeat, dir),
         Command::NewProject {
             name,
             from,

@@ -1,6 +1,7 @@
 //! `sphdem scale taylor_green`: strong scaling under MPI. Builds the project's programs with
 //! `--features mpi` (release), writes one initial state, runs it on each number of ranks (one
-//! thread per rank) and reads every rank's Globals file: wall time per step, parallel efficiency
+//! thread per rank, each count several times, interleaved, the fastest run counting: the machine's
+//! speed drifts) and reads every rank's Globals file: wall time per step, parallel efficiency
 //! T(1) / (P·T(P)), and the fraction of each rank's step spent in halo operations (exchange plus
 //! waiting for slower ranks).
 
@@ -58,8 +59,45 @@ fn rank_timing(out: &str, rank: usize) -> Result<(f64, f64, f64), DriverError> {
     Ok((last("step")?, last("wt_step")?, last("wt_halo")?))
 }
 
-/// Run the strong-scaling measurement of Taylor–Green at `nx` on each entry of `ranks`.
-pub fn scale(nx: usize, ranks: &[usize], steps: usize, dir: &Path) -> Result<(), DriverError> {
+/// One run on some number of ranks.
+#[derive(Clone, Debug)]
+struct Measured {
+    steps: f64,
+    /// Wall seconds per step on rank 0.
+    per_step: f64,
+    /// Share of the step in halo operations, mean and max over ranks.
+    halo_mean: f64,
+    halo_max: f64,
+}
+
+/// Run `init` on `p` ranks and read the timings of every rank's Globals file.
+fn measure(bin: &Path, init: &str, dir: &Path, p: usize) -> Result<Measured, DriverError> {
+    let out = dir.join(format!("ranks{p}")).to_string_lossy().into_owned();
+    let mut run = mpirun(p, 1, &bin.join("taylor_green-run"));
+    run.args([init, "0", &out, "--quiet", "--overwrite"]);
+    finish(run, &format!("the run on {p} ranks"))?;
+    let timings = (0..p)
+        .map(|r| rank_timing(&out, r))
+        .collect::<Result<Vec<_>, _>>()?;
+    let (steps, seconds, _) = timings[0];
+    let fractions: Vec<f64> = timings.iter().map(|&(_, s, h)| h / s.max(1e-12)).collect();
+    Ok(Measured {
+        steps,
+        per_step: seconds / steps.max(1.0),
+        halo_mean: fractions.iter().sum::<f64>() / p as f64,
+        halo_max: fractions.iter().copied().fold(0.0, f64::max),
+    })
+}
+
+/// Run the strong-scaling measurement of Taylor–Green at `nx` on each entry of `ranks`, each
+/// `repeat` times (the fastest run counts).
+pub fn scale(
+    nx: usize,
+    ranks: &[usize],
+    steps: usize,
+    repeat: usize,
+    dir: &Path,
+) -> Result<(), DriverError> {
     make_dir(dir)?;
     let bin = build("taylor_green")?;
     let init = dir.join("tg").to_string_lossy().into_owned();
@@ -83,7 +121,8 @@ pub fn scale(nx: usize, ranks: &[usize], steps: usize, dir: &Path) -> Result<(),
     ];
     csv.write_record(header).map_err(|e| io_err(&csv_path, e))?;
     println!(
-        "Taylor-Green nx = {nx} ({} particles), one thread per rank, {} cores on this machine",
+        "Taylor-Green nx = {nx} ({} particles), one thread per rank, {} cores on this machine, \
+         fastest of {repeat} runs each",
         nx * nx,
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
@@ -91,29 +130,37 @@ pub fn scale(nx: usize, ranks: &[usize], steps: usize, dir: &Path) -> Result<(),
         "{:>5} {:>6} {:>12} {:>10} {:>11} {:>10}",
         "ranks", "steps", "s / step", "efficiency", "halo mean", "halo max"
     );
+    // Each rank count runs `repeat` times, the counts interleaved so that a slow spell of the
+    // machine hits all of them alike; the fastest run of each count is reported.
+    let mut best: Vec<Option<Measured>> = vec![None; ranks.len()];
+    for _ in 0..repeat.max(1) {
+        for (slot, &p) in best.iter_mut().zip(ranks) {
+            let m = measure(&bin, &init, dir, p)?;
+            if slot.as_ref().is_none_or(|b| m.per_step < b.per_step) {
+                *slot = Some(m);
+            }
+        }
+    }
     let mut t1 = None;
-    for &p in ranks {
-        let out = dir.join(format!("ranks{p}")).to_string_lossy().into_owned();
-        let mut run = mpirun(p, 1, &bin.join("taylor_green-run"));
-        run.args([&init, "0", &out, "--quiet", "--overwrite"]);
-        finish(run, &format!("the run on {p} ranks"))?;
-        let timings = (0..p)
-            .map(|r| rank_timing(&out, r))
-            .collect::<Result<Vec<_>, _>>()?;
-        let (steps, seconds, _) = timings[0];
-        let per_step = seconds / steps.max(1.0);
-        let fractions: Vec<f64> = timings.iter().map(|&(_, s, h)| h / s.max(1e-12)).collect();
-        let mean = fractions.iter().sum::<f64>() / p as f64;
-        let max = fractions.iter().copied().fold(0.0, f64::max);
-        let base = *t1.get_or_insert(per_step * p as f64);
-        let efficiency = base / (p as f64 * per_step);
+    for (m, &p) in best.iter().flatten().zip(ranks) {
+        let base = *t1.get_or_insert(m.per_step * p as f64);
+        let efficiency = base / (p as f64 * m.per_step);
         println!(
-            "{p:>5} {steps:>6} {per_step:>12.4e} {:>9.1}% {:>10.1}% {:>9.1}%",
+            "{p:>5} {:>6} {:>12.4e} {:>9.1}% {:>10.1}% {:>9.1}%",
+            m.steps,
+            m.per_step,
             100.0 * efficiency,
-            100.0 * mean,
-            100.0 * max
+            100.0 * m.halo_mean,
+            100.0 * m.halo_max
         );
-        let row = [p as f64, steps, per_step, efficiency, mean, max];
+        let row = [
+            p as f64,
+            m.steps,
+            m.per_step,
+            efficiency,
+            m.halo_mean,
+            m.halo_max,
+        ];
         csv.write_record(row.iter().map(|x| format!("{x:.6e}")))
             .map_err(|e| io_err(&csv_path, e))?;
     }
