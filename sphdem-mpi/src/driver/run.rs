@@ -233,9 +233,9 @@ impl Writer {
 }
 
 /// Run the simulation of scheme `S` as `run` does, on every rank of the job, with the project's
-/// hooks made by `make_hooks` from the run's parameters. On several ranks an error is printed here
-/// by the rank that found it (rank 0 for errors every rank found) before any rank exits, and
-/// returned as [`DriverError::Reported`].
+/// hooks made by `make_hooks` from the run's parameters. On several ranks an error is printed here,
+/// once, by the lowest rank that found it (rank 0 for errors every rank found) before any rank
+/// exits, and returned as [`DriverError::Reported`].
 pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     args: &RunArgs,
     make_hooks: impl FnOnce(&sphdem_core::params::Params) -> H,
