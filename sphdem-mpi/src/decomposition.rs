@@ -8,6 +8,8 @@ pub struct SubDomain {
     pub lower: Vec<f64>,
     /// Upper corner.
     pub upper: Vec<f64>,
+    /// Position in the grid of sub-domains (NDIM entries, `0..split[d]`).
+    pub coords: Vec<usize>,
     /// Ranks of the 3^NDIM neighbours (offsets −1, 0, +1 per axis, last axis fastest);
     /// −1 where there is none.
     pub neighbours: Vec<i64>,
@@ -76,6 +78,7 @@ pub fn split_domain(
                         return SubDomain {
                             lower: lo,
                             upper: hi,
+                            coords: c,
                             neighbours,
                         };
                     }
@@ -89,6 +92,19 @@ pub fn split_domain(
             }
         })
         .collect()
+}
+
+impl SubDomain {
+    /// The rank beyond the lower (`side` 0) or upper (`side` 1) face along `axis`: an entry of
+    /// the neighbour table (offset ∓1 along `axis`, 0 along the others), −1 where there is none.
+    pub fn face_neighbour(&self, axis: usize, side: usize) -> i64 {
+        let nd = self.coords.len();
+        let index = (0..nd).fold(0, |acc, d| {
+            let offset = if d == axis { 2 * side } else { 1 };
+            acc * 3 + offset
+        });
+        self.neighbours[index]
+    }
 }
 
 /// The split of `ranks` processes over a box with side `lengths` that cuts the least area:
@@ -168,6 +184,12 @@ mod tests {
         assert_eq!(s[1].lower, vec![0.5, 0.0]);
         // offsets (dx, dy) with dy fastest: (-1,-1) (-1,0) (-1,1) (0,-1) (0,0) ...
         assert_eq!(s[0].neighbours, vec![-1, 1, -1, -1, 0, -1, -1, 1, -1]);
+        assert_eq!(s[1].coords, vec![1, 0]);
+        // across x (periodic) both faces lead to the other rank; along y there is nothing
+        assert_eq!(s[0].face_neighbour(0, 0), 1);
+        assert_eq!(s[0].face_neighbour(0, 1), 1);
+        assert_eq!(s[0].face_neighbour(1, 0), -1);
+        assert_eq!(s[0].face_neighbour(1, 1), -1);
     }
 
     #[test]

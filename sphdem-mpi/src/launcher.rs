@@ -65,3 +65,21 @@ pub fn output_within(
         stderr: stderr.join().unwrap_or_default(),
     })
 }
+
+/// Run `command` within `limit` and return its output if it succeeded; otherwise one message
+/// naming the command, how it ended and what it printed on standard error.
+pub fn succeed(
+    command: &mut Command,
+    limit: std::time::Duration,
+) -> Result<std::process::Output, String> {
+    let out = output_within(command, limit).map_err(|e| format!("{command:?}: {e}"))?;
+    if out.status.success() {
+        Ok(out)
+    } else {
+        Err(format!(
+            "{command:?} failed ({}):\n{}",
+            out.status,
+            String::from_utf8_lossy(&out.stderr)
+        ))
+    }
+}

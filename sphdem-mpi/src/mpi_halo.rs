@@ -107,37 +107,29 @@ pub fn mpi_halo<V: Vector>(
         &bounds.ghost[..2 * nd],
         split,
     );
-    let mut coords = vec![0usize; nd];
-    let mut rem = rank;
-    for d in 0..nd {
-        coords[d] = rem % split[d];
-        rem /= split[d];
-    }
-    let rank_at = |c: &[usize]| c.iter().zip(split).rev().fold(0, |a, (&ci, &n)| a * n + ci);
+    let me = &subs[rank];
     let faces = (0..nd)
         .map(|d| {
             [0, 1].map(|side| {
-                let mut c = coords.clone();
+                let across = usize::try_from(me.face_neighbour(d, side)).ok();
                 let n = split[d];
-                c[d] = if side == 0 {
-                    (c[d] + n - 1) % n
-                } else {
-                    (c[d] + 1) % n
-                };
                 let on_box = if side == 0 {
-                    coords[d] == 0
+                    me.coords[d] == 0
                 } else {
-                    coords[d] + 1 == n
+                    me.coords[d] + 1 == n
                 };
                 match (on_box, n) {
-                    (false, _) => Face::Rank(rank_at(&c), Transform::identity()),
+                    (false, _) => Face::Rank(
+                        across.expect("a face between sub-domains has a rank beyond it"),
+                        Transform::identity(),
+                    ),
                     (true, 1) => Face::of_box(&bounds, d, side, None),
-                    (true, _) => Face::of_box(&bounds, d, side, Some(rank_at(&c))),
+                    // periodic: the rank across the box; otherwise a wall (`across` unused)
+                    (true, _) => Face::of_box(&bounds, d, side, across),
                 }
             })
         })
         .collect();
-    let me = &subs[rank];
     let (lower, upper) = (V::from_slice(&me.lower), V::from_slice(&me.upper));
     FaceHalo::with_faces(MpiTransport { world }, bounds, lower, upper, faces)
 }

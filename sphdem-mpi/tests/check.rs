@@ -3,7 +3,7 @@
 //! sums, migration. Needs `--features mpi` and mpirun.
 #![cfg(feature = "mpi")]
 
-use sphdem_mpi::launcher::{mpirun, output_within};
+use sphdem_mpi::launcher::{mpirun, succeed};
 use std::path::Path;
 use std::time::Duration;
 
@@ -11,13 +11,9 @@ use std::time::Duration;
 fn halo_checks_pass_on_every_number_of_ranks() {
     for ranks in [1, 2, 3, 4, 8] {
         let mut c = mpirun(ranks, 1, Path::new(env!("CARGO_BIN_EXE_sphdem-mpi-check")));
-        let out = output_within(&mut c, Duration::from_secs(300)).expect("mpirun runs");
+        let out = succeed(&mut c, Duration::from_secs(300))
+            .unwrap_or_else(|e| panic!("{ranks} ranks: {e}"));
         let text = String::from_utf8_lossy(&out.stdout);
-        assert!(
-            out.status.success(),
-            "{ranks} ranks:\n{text}\n{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
         assert_eq!(
             text.lines().filter(|l| l.contains(": ok:")).count(),
             2,

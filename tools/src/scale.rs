@@ -8,7 +8,7 @@
 use super::{io_err, make_dir};
 use sphdem_io::{globals_file, naming};
 use sphdem_mpi::driver::DriverError;
-use sphdem_mpi::launcher::{mpirun, output_within};
+use sphdem_mpi::launcher::{mpirun, succeed};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
@@ -34,15 +34,9 @@ fn build(package: &str) -> Result<PathBuf, DriverError> {
 }
 
 fn finish(mut command: Command, what: &str) -> Result<(), DriverError> {
-    let out = output_within(&mut command, Duration::from_secs(3600))
-        .map_err(|e| DriverError::Usage(format!("{what}: {e}")))?;
-    if !out.status.success() {
-        return Err(DriverError::Usage(format!(
-            "{what} failed:\n{}",
-            String::from_utf8_lossy(&out.stderr)
-        )));
-    }
-    Ok(())
+    succeed(&mut command, Duration::from_secs(3600))
+        .map(|_| ())
+        .map_err(|e| DriverError::Usage(format!("{what}: {e}")))
 }
 
 /// What one rank's Globals file says about the run: (steps, step seconds, halo seconds).

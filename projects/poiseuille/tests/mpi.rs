@@ -9,7 +9,7 @@ use poiseuille::custom_constants::{BODY_FORCE, VISCOSITY};
 use poiseuille::exact_velocity;
 use sphdem_core::diagnostics::compare_by_tag;
 use sphdem_io::restart::read_restart_all;
-use sphdem_mpi::launcher::{mpirun, output_within};
+use sphdem_mpi::launcher::{mpirun, succeed};
 use std::path::Path;
 use std::process::Command;
 
@@ -17,13 +17,9 @@ const SETUP: &str = env!("CARGO_BIN_EXE_poiseuille-setup");
 const RUN: &str = env!("CARGO_BIN_EXE_poiseuille-run");
 
 fn check(mut command: Command) {
-    let out = output_within(&mut command, std::time::Duration::from_secs(300))
-        .expect("mpirun is installed (apt install openmpi-bin) and finishes");
-    assert!(
-        out.status.success(),
-        "{command:?} failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    if let Err(e) = succeed(&mut command, std::time::Duration::from_secs(300)) {
+        panic!("{e}");
+    }
 }
 
 #[test]

@@ -14,7 +14,7 @@
 use sphdem_core::diagnostics::compare_by_tag;
 use sphdem_io::restart::read_restart_all;
 use sphdem_io::{naming, vtk::Vtu};
-use sphdem_mpi::launcher::{mpirun, output_within};
+use sphdem_mpi::launcher::{mpirun, output_within, succeed};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -32,12 +32,10 @@ fn base(dir: &Path, name: &str) -> String {
     dir.join(name).to_string_lossy().into_owned()
 }
 
-fn check(mut command: Command) -> String {
-    let out = output_within(&mut command, std::time::Duration::from_secs(300))
-        .expect("mpirun is installed (apt install openmpi-bin) and finishes");
-    let err = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert!(out.status.success(), "{command:?} failed:\n{err}");
-    err
+fn check(mut command: Command) {
+    if let Err(e) = succeed(&mut command, std::time::Duration::from_secs(300)) {
+        panic!("{e}");
+    }
 }
 
 fn setup(name: &str, extra: &[&str]) {
