@@ -220,17 +220,41 @@ impl<V: Vector> ParticleData<V> {
         self.timed_sync();
     }
 
-    /// Compute `out[i] = f(i, particle i, its neighbours)` for every local particle, in parallel.
-    /// The building block of the SPH sums: reads everything, writes only `out`.
-    pub fn gather<T, F>(&self, out: &mut Vec<T>, f: F)
+    /// Fill `packed` with `pack(p)` for every particle, ghosts included, in the order neighbour
+    /// indices refer to: the compact neighbour state a pair sweep over [`ParticleData::gather`]
+    /// reads (see [`crate::sph::pair_state`]). Allocates only when the number of particles grows.
+    pub fn pack<P, F>(&self, packed: &mut Vec<P>, pack: F)
     where
-        T: Send + Default + Clone,
-        F: Fn(usize, &Particle<V>, Neighbours<'_, Particle<V>, V>) -> T + Sync,
+        P: Send,
+        F: Fn(&Particle<V>) -> P + Sync + Send,
     {
+        packed.clear();
+        packed.par_extend(self.particles.par_iter().map(pack));
+    }
+
+    /// Compute `out[i] = f(i, a, the neighbours of a)` for every local particle i in parallel,
+    /// where a = `packed[i]` and the neighbours are entries of `packed`: either [`ParticleData::all`]
+    /// or an array filled by [`ParticleData::pack`]. The building block of the SPH sums: reads
+    /// everything, writes only `out`.
+    pub fn gather<P, T, F>(&self, packed: &[P], out: &mut Vec<T>, f: F)
+    where
+        P: Located<V> + Sync,
+        T: Send + Default + Clone,
+        F: Fn(usize, &P, Neighbours<'_, P, V>) -> T + Sync,
+    {
+        assert_eq!(packed.len(), self.particles.len(), "one packed entry per particle");
         out.clear();
         out.resize(self.n_local, T::default());
         out.par_iter_mut().enumerate().for_each(|(i, o)| {
-            *o = f(i, &self.particles[i], self.neighbours(i));
+            let a = &packed[i];
+            let neighbours = Neighbours::new(
+                self.lists.of(i),
+                packed,
+                a.position(),
+                a.smoothing_length(),
+                self.support,
+            );
+            *o = f(i, a, neighbours);
         });
     }
 

@@ -26,6 +26,7 @@ use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
 use crate::scheme::Scheme;
 use crate::sph::continuity::dddt_term;
 use crate::sph::eos::tait_pressure;
+use crate::sph::pair_state::{EndState, ForceState};
 use crate::sph::pressure::pressure_term;
 use crate::sph::shifting::ShiftSums;
 use crate::sph::viscosity::{ViscConsts, Viscosity};
@@ -55,31 +56,35 @@ pub struct Simulation<S: Scheme> {
     pub params: Params,
     visc: ViscConsts,
     inv_w_psep: f64,
+    force_states: Vec<ForceState<S::V>>,
     forces: Vec<ForceSum<S::V>>,
+    end_states: Vec<EndState<S::V>>,
     end_sums: Vec<(f64, ShiftSums<S::V>)>,
     _scheme: PhantomData<S>,
 }
 
-/// The symmetrised pair quantities of (a, b) for kernel `K`, with a's kernel factors `ka`.
+/// The symmetrised pair quantities of (a, b) for kernel `K`, with a's kernel factors `ka` (h_a
+/// included) and velocity `vhat_a`, b's smoothing length `h_b` and velocity `vhat_b`.
 #[inline(always)]
 fn pair<K: Normalised<V>, V: Vector>(
-    a: &Particle<V>,
     ka: &ScaledKernel,
-    b: &Particle<V>,
+    vhat_a: V,
+    h_b: f64,
+    vhat_b: V,
     dr: V,
     r: f64,
 ) -> Pair<V> {
-    let f = if a.h == b.h {
+    let f = if ka.h == h_b {
         ka.f::<K>(r)
     } else {
-        0.5 * (ka.f::<K>(r) + K::f(r, b.h))
+        0.5 * (ka.f::<K>(r) + K::f(r, h_b))
     };
     Pair {
         dr,
         r,
-        dv: a.vhat - b.vhat,
+        dv: vhat_a - vhat_b,
         grad_w: dr * f,
-        hbar: 0.5 * (a.h + b.h),
+        hbar: 0.5 * (ka.h + h_b),
     }
 }
 
@@ -107,7 +112,9 @@ impl<S: Scheme> Simulation<S> {
             params,
             visc,
             inv_w_psep,
+            force_states: Vec::new(),
             forces: Vec::new(),
+            end_states: Vec::new(),
             end_sums: Vec::new(),
             _scheme: PhantomData,
         };
@@ -238,29 +245,26 @@ impl<S: Scheme> Simulation<S> {
     fn compute_forces(&mut self) -> f64 {
         let p = &self.params;
         let (prb, refd, gamma) = (p.prb, p.refd, p.gamma);
-        self.data.for_each_all(|q| {
-            q.press = tait_pressure(q.dens, prb, refd, gamma);
-            q.pdr2 = q.press / (q.dens * q.dens);
-        });
+        self.data.for_each_all(|q| q.press = tait_pressure(q.dens, prb, refd, gamma));
         let visc = self.visc;
         let cfl = self.params.cfl;
         let inv_w_psep = self.inv_w_psep;
+        let mut states = std::mem::take(&mut self.force_states);
+        self.data.pack(&mut states, ForceState::of);
         let mut forces = std::mem::take(&mut self.forces);
-        self.data.gather(&mut forces, |_, a, neighbours| {
+        let locals = self.data.locals();
+        self.data.gather(&states, &mut forces, |i, a, neighbours| {
             let mut sum = ForceSum {
                 hbar: a.h,
                 ..Default::default()
             };
-            if a.iam != Kind::Sph {
+            if locals[i].iam != Kind::Sph {
                 return sum;
             }
             let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h);
             for n in neighbours {
                 let b = n.p;
-                if !if_sph_or_sph_boundary(b) {
-                    continue;
-                }
-                let pr = pair::<S::Kernel, S::V>(a, &ka, b, n.dr, n.r);
+                let pr = pair::<S::Kernel, S::V>(&ka, a.vhat, b.h, b.vhat, n.dr, n.r);
                 let anticlumping = if S::ANTICLUMPING {
                     Some(<S::Kernel as KernelShape>::k(n.r / pr.hbar) * inv_w_psep)
                 } else {
@@ -293,6 +297,7 @@ impl<S: Scheme> Simulation<S> {
                     .min(timestep::acceleration(p.h, p.f.norm()))
             })
             .reduce(|| f64::INFINITY, f64::min);
+        self.force_states = states;
         self.forces = forces;
         dt
     }
@@ -300,24 +305,28 @@ impl<S: Scheme> Simulation<S> {
     /// dρ/dt of every fluid and SPH-boundary particle from the continuity equation, and (with
     /// `PARTICLE_SHIFTING`) the shifting sums, in one pass over the neighbours.
     fn compute_dddt(&mut self) {
+        let mut states = std::mem::take(&mut self.end_states);
+        self.data.pack(&mut states, EndState::of);
         let mut sums = std::mem::take(&mut self.end_sums);
-        self.data.gather(&mut sums, |_, a, neighbours| {
+        let locals = self.data.locals();
+        self.data.gather(&states, &mut sums, |i, a, neighbours| {
             let mut dddt = 0.0;
             let mut shift = ShiftSums::default();
-            if !if_sph_or_sph_boundary(a) {
+            if !if_sph_or_sph_boundary(&locals[i]) {
                 return (dddt, shift);
             }
             let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h);
-            for n in neighbours.filter(|n| if_sph_or_sph_boundary(n.p)) {
+            for n in neighbours {
                 let b = n.p;
-                let pr = pair::<S::Kernel, S::V>(a, &ka, b, n.dr, n.r);
+                let pr = pair::<S::Kernel, S::V>(&ka, a.vhat, b.h, b.vhat, n.dr, n.r);
                 dddt += dddt_term(&pr, b.mass);
                 if S::PARTICLE_SHIFTING {
-                    shift.add(&pr, b.mass / b.dens, a.v - b.v, a.dens - b.dens);
+                    shift.add(&pr, b.vol, a.v - b.v, a.dens - b.dens);
                 }
             }
             (dddt, shift)
         });
+        self.end_states = states;
         self.end_sums = sums;
     }
 }

@@ -46,7 +46,6 @@ impl Kind {
 #[derive(Copy, Clone, Debug, Default, PartialEq)]
 #[repr(C)]
 pub struct Particle<V: Vector> {
-    // The fields a neighbour's pair sum reads come first, so in 2D they share one cache line.
     /// Position.
     pub r: V,
     /// Advection velocity v̂ (moves the particle; prescribed wall velocity for boundaries).
@@ -57,8 +56,6 @@ pub struct Particle<V: Vector> {
     pub mass: f64,
     /// Smoothing length h.
     pub h: f64,
-    /// P/ρ², cached for the pressure sum.
-    pub pdr2: f64,
     /// The particle's kind.
     pub iam: Kind,
     /// Unique identifier, conserved through migration and restarts.

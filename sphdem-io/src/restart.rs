@@ -197,7 +197,6 @@ pub fn read_restart<V: Vector>(path: &Path) -> Result<Restart<V>, IoError> {
     }
     for p in particles.iter_mut() {
         p.v0 = p.v;
-        p.pdr2 = p.press / (p.dens * p.dens);
     }
     Ok(Restart {
         particles,

@@ -22,12 +22,11 @@ fn vectors<V: Vector>(p: &mut Particle<V>) -> [&mut V; 9] {
 }
 
 /// The scalar fields of a particle, in wire order.
-fn scalars<V: Vector>(p: &mut Particle<V>) -> [&mut f64; 7] {
+fn scalars<V: Vector>(p: &mut Particle<V>) -> [&mut f64; 6] {
     [
         &mut p.dens,
         &mut p.mass,
         &mut p.h,
-        &mut p.pdr2,
         &mut p.dddt,
         &mut p.press,
         &mut p.colour,
@@ -36,7 +35,7 @@ fn scalars<V: Vector>(p: &mut Particle<V>) -> [&mut f64; 7] {
 
 /// Bytes per particle: tag (8), kind (4), then the vectors and scalars as f64.
 pub const fn encoded_size(ndim: usize) -> usize {
-    8 + 4 + 8 * (9 * ndim + 7)
+    8 + 4 + 8 * (9 * ndim + 6)
 }
 
 /// Append the encoding of `particles` to `out`.

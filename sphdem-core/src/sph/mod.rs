@@ -3,6 +3,7 @@
 
 pub mod continuity;
 pub mod eos;
+pub mod pair_state;
 pub mod pressure;
 pub mod shifting;
 pub mod viscosity;
