@@ -242,7 +242,11 @@ impl<V: Vector> ParticleData<V> {
         T: Send + Default + Clone,
         F: Fn(usize, &P, Neighbours<'_, P, V>) -> T + Sync,
     {
-        assert_eq!(packed.len(), self.particles.len(), "one packed entry per particle");
+        assert_eq!(
+            packed.len(),
+            self.particles.len(),
+            "one packed entry per particle"
+        );
         out.clear();
         out.resize(self.n_local, T::default());
         out.par_iter_mut().enumerate().for_each(|(i, o)| {
@@ -303,16 +307,29 @@ impl<V: Vector> ParticleData<V> {
 
     /// Bring the neighbour structure up to date with the particles' positions: if no particle
     /// has moved more than half the Verlet skin since the last [`ParticleData::rebuild`], only the
-    /// ghosts are refreshed from their owners; otherwise everything is rebuilt.
+    /// ghosts are refreshed from their owners; otherwise everything is rebuilt. A position that
+    /// is not finite stops it with the blow-up error of [`ParticleData::check_finite`] (the other
+    /// fields are checked once per step, by the integrator).
     pub fn refresh(&mut self) -> Result<(), SimError> {
-        self.check_finite()?;
+        // the largest displacement, infinite if any position is not finite (f64::max would
+        // drop a NaN), agreed over all ranks, so all of them check together
         let moved = self.particles[..self.n_local]
             .par_iter()
             .zip(self.r_build.par_iter())
-            .map(|(p, r0)| (p.r - *r0).norm2())
+            .map(|(p, r0)| {
+                let d2 = (p.r - *r0).norm2();
+                if d2.is_nan() {
+                    f64::INFINITY
+                } else {
+                    d2
+                }
+            })
             .reduce(|| 0.0, f64::max)
             .sqrt();
         let moved = -self.halo.min_all(-moved);
+        if !moved.is_finite() {
+            self.check_finite()?;
+        }
         if self.r_build.len() == self.n_local && 2.0 * moved < self.skin {
             self.timed_sync();
             Ok(())

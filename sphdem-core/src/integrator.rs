@@ -245,7 +245,8 @@ impl<S: Scheme> Simulation<S> {
     fn compute_forces(&mut self) -> f64 {
         let p = &self.params;
         let (prb, refd, gamma) = (p.prb, p.refd, p.gamma);
-        self.data.for_each_all(|q| q.press = tait_pressure(q.dens, prb, refd, gamma));
+        self.data
+            .for_each_all(|q| q.press = tait_pressure(q.dens, prb, refd, gamma));
         let visc = self.visc;
         let cfl = self.params.cfl;
         let inv_w_psep = self.inv_w_psep;
@@ -262,20 +263,28 @@ impl<S: Scheme> Simulation<S> {
                 return sum;
             }
             let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h);
-            for n in neighbours {
-                let b = n.p;
-                let pr = pair::<S::Kernel, S::V>(&ka, a.vhat, b.h, b.vhat, n.dr, n.r);
-                let anticlumping = if S::ANTICLUMPING {
-                    Some(<S::Kernel as KernelShape>::k(n.r / pr.hbar) * inv_w_psep)
-                } else {
-                    None
-                };
-                sum.fp += pressure_term(&pr, b.mass, a.pdr2, b.pdr2, anticlumping);
-                let (fv, vsig) = S::Viscosity::accel(&pr, a.dens, b.dens, b.mass, &visc);
-                sum.fv += fv;
-                sum.vsig = sum.vsig.max(vsig);
-                sum.hbar = sum.hbar.min(pr.hbar);
-            }
+            neighbours.blocks(|block| {
+                for (b, dr, r2) in block.iter() {
+                    let r = r2.sqrt();
+                    let pr = pair::<S::Kernel, S::V>(&ka, a.vhat, b.h, b.vhat, dr, r);
+                    let anticlumping = if S::ANTICLUMPING {
+                        Some(<S::Kernel as KernelShape>::k(r / pr.hbar) * inv_w_psep)
+                    } else {
+                        None
+                    };
+                    sum.fp += pressure_term(&pr, b.mass, a.pdr2, b.pdr2, anticlumping);
+                    let (fv, vsig) = S::Viscosity::accel(&pr, a.dens, b.dens, b.mass, &visc);
+                    sum.fv += fv;
+                    // plain comparisons: f64::max/min's NaN handling costs three
+                    // instructions on the loop's critical path, and neither can be NaN here
+                    if vsig > sum.vsig {
+                        sum.vsig = vsig;
+                    }
+                    if pr.hbar < sum.hbar {
+                        sum.hbar = pr.hbar;
+                    }
+                }
+            });
             sum
         });
         let dt = self
@@ -316,14 +325,15 @@ impl<S: Scheme> Simulation<S> {
                 return (dddt, shift);
             }
             let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h);
-            for n in neighbours {
-                let b = n.p;
-                let pr = pair::<S::Kernel, S::V>(&ka, a.vhat, b.h, b.vhat, n.dr, n.r);
-                dddt += dddt_term(&pr, b.mass);
-                if S::PARTICLE_SHIFTING {
-                    shift.add(&pr, b.vol, a.v - b.v, a.dens - b.dens);
+            neighbours.blocks(|block| {
+                for (b, dr, r2) in block.iter() {
+                    let pr = pair::<S::Kernel, S::V>(&ka, a.vhat, b.h, b.vhat, dr, r2.sqrt());
+                    dddt += dddt_term(&pr, b.mass);
+                    if S::PARTICLE_SHIFTING {
+                        shift.add(&pr, b.vol, a.v - b.v, a.dens - b.dens);
+                    }
                 }
-            }
+            });
             (dddt, shift)
         });
         self.end_states = states;

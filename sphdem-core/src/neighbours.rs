@@ -196,12 +196,18 @@ pub trait Located<V: Vector> {
 pub struct VerletLists {
     start: Vec<u32>,
     list: Vec<u32>,
+    /// The lists of each chunk of particles, built in parallel, then joined into `list`.
+    pieces: Vec<Vec<u32>>,
 }
+
+/// Particles per parallel piece of [`VerletLists::build`].
+const PIECE: usize = 512;
 
 impl VerletLists {
     /// Build the lists of the first `n` points from the filled `grid`: all entries within
     /// `radius` of point i (itself excluded), in the grid's order (cells row by row, then the
-    /// order within each cell). Two parallel passes: count, then fill each particle's own slice.
+    /// order within each cell). One parallel pass over pieces of [`PIECE`] particles, each into
+    /// its own buffer (kept between builds), then the pieces are joined in order.
     pub fn build<V: Vector>(
         &mut self,
         grid: &CellGrid<V>,
@@ -211,46 +217,42 @@ impl VerletLists {
     ) {
         use rayon::prelude::*;
         let r2max = radius * radius;
-        let visit = |i: usize, f: &mut dyn FnMut(u32)| {
-            let r = point(i);
-            let rows = grid.rows(r);
-            for &(a, b) in &rows.ranges[..rows.len] {
-                for e in &grid.entries[a as usize..b as usize] {
-                    if e.index as usize != i && (r - e.r).norm2() < r2max {
-                        f(e.index);
-                    }
-                }
-            }
-        };
         self.start.clear();
         self.start.resize(n + 1, 0);
+        self.pieces.resize_with(n.div_ceil(PIECE), Vec::new);
         self.start[1..]
-            .par_iter_mut()
+            .par_chunks_mut(PIECE)
+            .zip(self.pieces.par_iter_mut())
             .enumerate()
-            .for_each(|(i, c)| {
-                let mut count = 0;
-                visit(i, &mut |_| count += 1);
-                *c = count;
+            .for_each(|(c, (counts, piece))| {
+                piece.clear();
+                for (k, count) in counts.iter_mut().enumerate() {
+                    let i = c * PIECE + k;
+                    let r = point(i);
+                    let first = piece.len();
+                    let rows = grid.rows(r);
+                    for &(a, b) in &rows.ranges[..rows.len] {
+                        let cells = &grid.entries[a as usize..b as usize];
+                        // every entry is written, the end advances only for a candidate: no branch
+                        let mut end = piece.len();
+                        piece.resize(end + cells.len(), 0);
+                        for e in cells {
+                            piece[end] = e.index;
+                            let near = e.index as usize != i && (r - e.r).norm2() < r2max;
+                            end += usize::from(near);
+                        }
+                        piece.truncate(end);
+                    }
+                    *count = (piece.len() - first) as u32;
+                }
             });
         for i in 0..n {
             self.start[i + 1] += self.start[i];
         }
         self.list.clear();
-        self.list.resize(self.start[n] as usize, 0);
-        let mut slices = Vec::with_capacity(n);
-        let mut rest = self.list.as_mut_slice();
-        for i in 0..n {
-            let (head, tail) = rest.split_at_mut((self.start[i + 1] - self.start[i]) as usize);
-            slices.push(head);
-            rest = tail;
+        for piece in &self.pieces {
+            self.list.extend_from_slice(piece);
         }
-        slices.into_par_iter().enumerate().for_each(|(i, out)| {
-            let mut k = 0;
-            visit(i, &mut |j| {
-                out[k] = j;
-                k += 1;
-            });
-        });
     }
 
     /// The candidates of particle i.
@@ -306,5 +308,69 @@ impl<'a, P: Located<V>, V: Vector> Iterator for Neighbours<'a, P, V> {
             }
         }
         None
+    }
+}
+
+/// How many candidates [`Neighbours::blocks`] examines at a time.
+pub const BLOCK: usize = 32;
+
+/// The neighbours found among up to [`BLOCK`] consecutive candidates of one particle, packed at
+/// the front in candidate order: the neighbour, r_ab and |r_ab|².
+#[derive(Copy, Clone, Debug)]
+pub struct NeighbourBlock<'a, P, V: Vector> {
+    p: [&'a P; BLOCK],
+    dr: [V; BLOCK],
+    r2: [f64; BLOCK],
+    len: usize,
+}
+
+impl<'a, P, V: Vector> NeighbourBlock<'a, P, V> {
+    /// The neighbours of the block: (b, r_ab, |r_ab|²).
+    #[inline(always)]
+    pub fn iter(&self) -> impl Iterator<Item = (&'a P, V, f64)> + '_ {
+        let n = self.len;
+        self.p[..n]
+            .iter()
+            .zip(&self.dr[..n])
+            .zip(&self.r2[..n])
+            .map(|((p, dr), r2)| (*p, *dr, *r2))
+    }
+}
+
+impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
+    /// Call `f` with the neighbours of each run of [`BLOCK`] candidates, in candidate order (the
+    /// same neighbours, test and order as the iterator). Every candidate is written to the block
+    /// and the write position advances only for a neighbour, so the test is not a branch: the
+    /// pair sums run over the block without the mispredictions of a filtered loop.
+    #[inline(always)]
+    pub fn blocks(self, mut f: impl FnMut(&NeighbourBlock<'a, P, V>)) {
+        let Some(first) = self.particles.first() else {
+            return;
+        };
+        let mut block = NeighbourBlock {
+            p: [first; BLOCK],
+            dr: [V::ZERO; BLOCK],
+            r2: [0.0; BLOCK],
+            len: 0,
+        };
+        for run in self.candidates.as_slice().chunks(BLOCK) {
+            let mut len = 0;
+            for &j in run {
+                let p = &self.particles[j as usize];
+                let dr = self.r - p.position();
+                let r2 = dr.norm2();
+                let hb = p.smoothing_length();
+                let h = if hb > self.h { hb } else { self.h };
+                // len ≤ candidates seen < BLOCK, so `% BLOCK` changes nothing but lets the
+                // compiler drop the bounds checks
+                let k = len % BLOCK;
+                block.p[k] = p;
+                block.dr[k] = dr;
+                block.r2[k] = r2;
+                len += usize::from(r2 < self.support2 * h * h);
+            }
+            block.len = len;
+            f(&block);
+        }
     }
 }
