@@ -239,7 +239,7 @@ impl<V: Vector> ParticleData<V> {
     pub fn gather<P, T, F>(&self, packed: &[P], out: &mut Vec<T>, f: F)
     where
         P: Located<V> + Sync,
-        T: Send + Default + Clone,
+        T: Send,
         F: Fn(usize, &P, Neighbours<'_, P, V>) -> T + Sync,
     {
         assert_eq!(
@@ -248,9 +248,7 @@ impl<V: Vector> ParticleData<V> {
             "one packed entry per particle"
         );
         out.clear();
-        out.resize(self.n_local, T::default());
-        out.par_iter_mut().enumerate().for_each(|(i, o)| {
-            let a = &packed[i];
+        out.par_extend(packed[..self.n_local].par_iter().enumerate().map(|(i, a)| {
             let neighbours = Neighbours::new(
                 self.lists.of(i),
                 packed,
@@ -258,8 +256,8 @@ impl<V: Vector> ParticleData<V> {
                 a.smoothing_length(),
                 self.support,
             );
-            *o = f(i, a, neighbours);
-        });
+            f(i, a, neighbours)
+        }));
     }
 
     /// Apply `f` to every particle, ghosts included (for purely local updates such as the
