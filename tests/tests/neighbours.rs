@@ -1,10 +1,14 @@
-//! The cell-grid neighbour search finds exactly the pairs a brute-force periodic search finds.
+//! The cell-grid neighbour search finds exactly the pairs a brute-force periodic search finds,
+//! and the block sweeps of the SPH sums see exactly the neighbours the iterator yields.
 
 use glam::DVec2;
+use sphdem_core::neighbours::BLOCK;
 use sphdem_core::prelude::*;
+use sphdem_core::sph::pair_state::EndState;
 
-#[test]
-fn cell_grid_matches_brute_force_with_periodic_images() {
+/// 400 scattered particles with h between h0 and 5h0/3 in a periodic 1 × 0.7 box; every
+/// `dem_every`-th one (if any) is a DEM particle.
+fn scattered(h0: f64, dem_every: u64) -> ParticleData<DVec2> {
     let bounds = Boundaries {
         lower: DVec2::ZERO,
         upper: DVec2::new(1.0, 0.7),
@@ -23,16 +27,26 @@ fn cell_grid_matches_brute_force_with_periodic_images() {
     let ps: Vec<_> = (0..400)
         .map(|i| {
             let r = DVec2::new(rnd(), 0.7 * rnd());
-            Particle::sph(i, r, DVec2::ZERO, 1.0, 1.0, 0.03 + 0.02 * rnd())
+            let mut p = Particle::sph(i, r, DVec2::ZERO, 1.0, 1.0, h0 * (1.0 + 2.0 / 3.0 * rnd()));
+            if dem_every > 0 && i % dem_every == 0 {
+                p.iam = Kind::Dem;
+            }
+            p
         })
         .collect();
     let mut data = ParticleData::new(
-        ps.clone(),
+        ps,
         2.0,
         Box::new(SerialHalo::new(bounds)),
         Globals::default(),
     );
     data.rebuild().unwrap();
+    data
+}
+
+#[test]
+fn cell_grid_matches_brute_force_with_periodic_images() {
+    let data = scattered(0.03, 0);
     let len = DVec2::new(1.0, 0.7);
     for (i, a) in data.locals().iter().enumerate() {
         let mut found: Vec<u64> = data.neighbours(i).map(|n| n.p.tag).collect();
@@ -50,4 +64,44 @@ fn cell_grid_matches_brute_force_with_periodic_images() {
         expected.sort_unstable();
         assert_eq!(found, expected, "neighbours of tag {}", a.tag);
     }
+}
+
+#[test]
+fn blocks_hold_the_iterators_neighbours_in_order_and_skip_particles_outside_the_sums() {
+    let data = scattered(0.06, 7);
+    let mut packed = Vec::new();
+    data.pack(&mut packed, EndState::of);
+    let mut blocks = Vec::new();
+    data.gather(&packed, &mut blocks, |_, _, neighbours| {
+        let mut found = Vec::new();
+        neighbours.blocks(|block| found.extend(block.iter().map(|(b, dr, r2)| (b.r, dr, r2))));
+        found
+    });
+    let (mut longest, mut dem_skipped) = (0, 0);
+    for (i, got) in blocks.iter().enumerate() {
+        // the iterator over the particles themselves, without the DEM ones; a DEM particle
+        // itself is at infinity in the packed array, so it has no neighbours there
+        let in_sums = if_sph_or_sph_boundary(&data.locals()[i]);
+        let expected: Vec<_> = data
+            .neighbours(i)
+            .filter(|n| in_sums && if_sph_or_sph_boundary(n.p))
+            .collect();
+        if in_sums {
+            dem_skipped += data.neighbours(i).count() - expected.len();
+        }
+        longest = longest.max(expected.len());
+        assert_eq!(got.len(), expected.len(), "particle {i}");
+        for (g, e) in got.iter().zip(&expected) {
+            assert_eq!((g.0, g.1), (e.p.r, e.dr), "particle {i}: order or r_ab");
+            assert!(
+                (g.2.sqrt() - e.r).abs() <= 1e-15 * e.r,
+                "particle {i}: |r_ab|"
+            );
+        }
+    }
+    assert!(
+        longest > BLOCK,
+        "neighbours span several blocks ({longest})"
+    );
+    assert!(dem_skipped > 0, "DEM particles were among the candidates");
 }

@@ -66,6 +66,9 @@ enum Command {
         /// Resolutions (particles per side)
         #[arg(long, value_delimiter = ',', default_value = "25,50,100,200")]
         nx: Vec<usize>,
+        /// Smoothing length over particle spacing (default: the project's HFAC)
+        #[arg(long, default_value_t = taylor_green::custom_constants::HFAC)]
+        hfac: f64,
         /// Directory for the CSV and the plot
         #[arg(long, default_value = "bench")]
         dir: PathBuf,
@@ -309,7 +312,7 @@ fn order(nx: &[usize], err: &[f64]) -> f64 {
     -sxy / sxx
 }
 
-fn bench(nx: &[usize], dir: &Path) -> Result<(), DriverError> {
+fn bench(nx: &[usize], hfac: f64, dir: &Path) -> Result<(), DriverError> {
     make_dir(dir)?;
     let csv_path = dir.join("bench_taylor_green.csv");
     let mut csv = csv::Writer::from_path(&csv_path).map_err(|e| io_err(&csv_path, e))?;
@@ -332,6 +335,7 @@ fn bench(nx: &[usize], dir: &Path) -> Result<(), DriverError> {
     for &n in nx {
         let case = Case {
             nx: n,
+            hfac,
             ..Default::default()
         };
         let d = decay(&case, 20)?;
@@ -564,8 +568,9 @@ fn main() {
         Command::Bench {
             case: CaseName::TaylorGreen,
             nx,
+            hfac,
             dir,
-        } => bench(nx, dir),
+        } => bench(nx, *hfac, dir),
         Command::Scale {
             case: CaseName::TaylorGreen,
             nx,

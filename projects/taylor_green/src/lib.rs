@@ -66,6 +66,9 @@ pub struct Case {
     /// Reynolds number VREF·L/ν
     #[arg(long, default_value_t = REYNOLDS_NUMBER)]
     pub re: f64,
+    /// Smoothing length over particle spacing, h = HFAC·PSEP (the seed's listing has 1.5)
+    #[arg(long, default_value_t = HFAC)]
+    pub hfac: f64,
     /// CFL factor of the timestep
     #[arg(long, default_value_t = CFL)]
     pub cfl: f64,
@@ -89,6 +92,7 @@ impl Default for Case {
         Case {
             nx: NX,
             re: REYNOLDS_NUMBER,
+            hfac: HFAC,
             cfl: CFL,
             noise: 0.0,
             maxtime: MAXTIME,
@@ -114,7 +118,7 @@ pub fn params(case: &Case) -> Params {
         dens: DENS,
         spsound: SPSOUND,
         viscosity: viscosity(case.re),
-        hfac: HFAC,
+        hfac: case.hfac,
         psep: psep(case.nx),
         cfl: case.cfl,
         shifting: SHIFTING,
@@ -163,7 +167,14 @@ pub fn initial_particles(case: &Case) -> Vec<Particle<Vect>> {
                 r = Vect::new(r.x.rem_euclid(1.0), r.y.rem_euclid(1.0));
             }
             let v = exact_velocity(r, 0.0, nu) + Vect::splat(case.advect);
-            ps.push(Particle::sph(tag, r, v, DENS, dx * dx * DENS, HFAC * dx));
+            ps.push(Particle::sph(
+                tag,
+                r,
+                v,
+                DENS,
+                dx * dx * DENS,
+                case.hfac * dx,
+            ));
         }
     }
     ps
