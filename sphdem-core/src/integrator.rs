@@ -21,6 +21,7 @@ use crate::globals::Globals;
 use crate::halo::Halo;
 use crate::hooks::CustomSim;
 use crate::kernel::{KernelShape, Normalised, ScaledKernel};
+use crate::neighbours::equal_smoothing_lengths;
 use crate::params::Params;
 use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
 use crate::scheme::Scheme;
@@ -64,9 +65,11 @@ pub struct Simulation<S: Scheme> {
 }
 
 /// The symmetrised pair quantities of (a, b) for kernel `K`, with a's kernel factors `ka` (h_a
-/// included) and velocity `vhat_a`, b's smoothing length `h_b` and velocity `vhat_b`.
+/// included) and velocity `vhat_a`, b's smoothing length `h_b` and velocity `vhat_b`:
+/// ∇W_ab = r_ab (F(r, h_a) + F(r, h_b))/2 and h̄ = (h_a + h_b)/2. With `EQUAL_H` (h_b = h_a for
+/// every pair of the sweep) these are F(r, h_a) and h_a, the same values without reading h_b.
 #[inline(always)]
-fn pair<K: Normalised<V>, V: Vector>(
+fn pair<K: Normalised<V>, V: Vector, const EQUAL_H: bool>(
     ka: &ScaledKernel,
     vhat_a: V,
     h_b: f64,
@@ -74,7 +77,7 @@ fn pair<K: Normalised<V>, V: Vector>(
     dr: V,
     r: f64,
 ) -> Pair<V> {
-    let f = if ka.h == h_b {
+    let f = if EQUAL_H || ka.h == h_b {
         ka.f::<K>(r)
     } else {
         0.5 * (ka.f::<K>(r) + K::f(r, h_b))
@@ -84,7 +87,7 @@ fn pair<K: Normalised<V>, V: Vector>(
         r,
         dv: vhat_a - vhat_b,
         grad_w: dr * f,
-        hbar: 0.5 * (ka.h + h_b),
+        hbar: if EQUAL_H { ka.h } else { 0.5 * (ka.h + h_b) },
     }
 }
 
@@ -247,46 +250,16 @@ impl<S: Scheme> Simulation<S> {
         let (prb, refd, gamma) = (p.prb, p.refd, p.gamma);
         self.data
             .for_each_all(|q| q.press = tait_pressure(q.dens, prb, refd, gamma));
-        let visc = self.visc;
-        let cfl = self.params.cfl;
-        let inv_w_psep = self.inv_w_psep;
         let mut states = std::mem::take(&mut self.force_states);
         self.data.pack(&mut states, ForceState::of);
         let mut forces = std::mem::take(&mut self.forces);
-        let locals = self.data.locals();
-        self.data.gather(&states, &mut forces, |i, a, neighbours| {
-            let mut sum = ForceSum {
-                hbar: a.h,
-                ..Default::default()
-            };
-            if locals[i].iam != Kind::Sph {
-                return sum;
-            }
-            let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h);
-            neighbours.blocks(|block| {
-                for (b, dr, r2) in block.iter() {
-                    let r = r2.sqrt();
-                    let pr = pair::<S::Kernel, S::V>(&ka, a.vhat, b.h, b.vhat, dr, r);
-                    let anticlumping = if S::ANTICLUMPING {
-                        Some(<S::Kernel as KernelShape>::k(r / pr.hbar) * inv_w_psep)
-                    } else {
-                        None
-                    };
-                    sum.fp += pressure_term(&pr, b.mass, a.pdr2, b.pdr2, anticlumping);
-                    let (fv, vsig) = S::Viscosity::accel(&pr, a.dens, b.dens, b.mass, &visc);
-                    sum.fv += fv;
-                    // plain comparisons: f64::max/min's NaN handling costs three
-                    // instructions on the loop's critical path, and neither can be NaN here
-                    if vsig > sum.vsig {
-                        sum.vsig = vsig;
-                    }
-                    if pr.hbar < sum.hbar {
-                        sum.hbar = pr.hbar;
-                    }
-                }
-            });
-            sum
-        });
+        if equal_smoothing_lengths(&states) {
+            self.force_sums::<true>(&states, &mut forces);
+        } else {
+            self.force_sums::<false>(&states, &mut forces);
+        }
+        let visc = self.visc;
+        let cfl = self.params.cfl;
         let dt = self
             .data
             .locals_mut()
@@ -311,23 +284,86 @@ impl<S: Scheme> Simulation<S> {
         dt
     }
 
+    /// The pressure and viscous accelerations of every fluid particle from the packed `states`
+    /// (`EQUAL_H`: every particle in the sums has one smoothing length).
+    fn force_sums<const EQUAL_H: bool>(
+        &self,
+        states: &[ForceState<S::V>],
+        forces: &mut Vec<ForceSum<S::V>>,
+    ) {
+        let visc = self.visc;
+        let inv_w_psep = self.inv_w_psep;
+        let locals = self.data.locals();
+        self.data.gather(states, forces, |i, a, neighbours| {
+            let mut sum = ForceSum {
+                hbar: a.h,
+                ..Default::default()
+            };
+            if locals[i].iam != Kind::Sph {
+                return sum;
+            }
+            let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h);
+            neighbours.blocks::<EQUAL_H>(|block| {
+                for (b, dr, r2) in block.iter() {
+                    let r = r2.sqrt();
+                    let pr = pair::<S::Kernel, S::V, EQUAL_H>(&ka, a.vhat, b.h, b.vhat, dr, r);
+                    let anticlumping = if S::ANTICLUMPING {
+                        Some(<S::Kernel as KernelShape>::k(r / pr.hbar) * inv_w_psep)
+                    } else {
+                        None
+                    };
+                    sum.fp += pressure_term(&pr, b.mass, a.pdr2, b.pdr2, anticlumping);
+                    let (fv, vsig) = S::Viscosity::accel(&pr, a.dens, b.dens, b.mass, &visc);
+                    sum.fv += fv;
+                    // plain comparisons: f64::max/min's NaN handling costs three
+                    // instructions on the loop's critical path, and neither can be NaN here
+                    if vsig > sum.vsig {
+                        sum.vsig = vsig;
+                    }
+                    // with one h, h̄ = h_a: the initial value
+                    if !EQUAL_H && pr.hbar < sum.hbar {
+                        sum.hbar = pr.hbar;
+                    }
+                }
+            });
+            sum
+        });
+    }
+
     /// dρ/dt of every fluid and SPH-boundary particle from the continuity equation, and (with
     /// `PARTICLE_SHIFTING`) the shifting sums, in one pass over the neighbours.
     fn compute_dddt(&mut self) {
         let mut states = std::mem::take(&mut self.end_states);
         self.data.pack(&mut states, EndState::of);
         let mut sums = std::mem::take(&mut self.end_sums);
+        if equal_smoothing_lengths(&states) {
+            self.end_sums::<true>(&states, &mut sums);
+        } else {
+            self.end_sums::<false>(&states, &mut sums);
+        }
+        self.end_states = states;
+        self.end_sums = sums;
+    }
+
+    /// dρ/dt and the shifting sums of every particle from the packed `states` (`EQUAL_H`: every
+    /// particle in the sums has one smoothing length).
+    fn end_sums<const EQUAL_H: bool>(
+        &self,
+        states: &[EndState<S::V>],
+        sums: &mut Vec<(f64, ShiftSums<S::V>)>,
+    ) {
         let locals = self.data.locals();
-        self.data.gather(&states, &mut sums, |i, a, neighbours| {
+        self.data.gather(states, sums, |i, a, neighbours| {
             let mut dddt = 0.0;
             let mut shift = ShiftSums::default();
             if !if_sph_or_sph_boundary(&locals[i]) {
                 return (dddt, shift);
             }
             let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h);
-            neighbours.blocks(|block| {
+            neighbours.blocks::<EQUAL_H>(|block| {
                 for (b, dr, r2) in block.iter() {
-                    let pr = pair::<S::Kernel, S::V>(&ka, a.vhat, b.h, b.vhat, dr, r2.sqrt());
+                    let pr =
+                        pair::<S::Kernel, S::V, EQUAL_H>(&ka, a.vhat, b.h, b.vhat, dr, r2.sqrt());
                     dddt += dddt_term(&pr, b.mass);
                     if S::PARTICLE_SHIFTING {
                         shift.add(&pr, b.vol, a.v - b.v, a.dens - b.dens);
@@ -336,7 +372,5 @@ impl<S: Scheme> Simulation<S> {
             });
             (dddt, shift)
         });
-        self.end_states = states;
-        self.end_sums = sums;
     }
 }

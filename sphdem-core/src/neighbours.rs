@@ -342,8 +342,12 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     /// same neighbours, test and order as the iterator). Every candidate is written to the block
     /// and the write position advances only for a neighbour, so the test is not a branch: the
     /// pair sums run over the block without the mispredictions of a filtered loop.
+    ///
+    /// With `EQUAL_H` the caller promises that every candidate that can pass the test has the
+    /// smoothing length of this particle (see [`equal_smoothing_lengths`]), so the test is
+    /// |r_ab|² < (support·h_a)², the same result without reading h_b.
     #[inline(always)]
-    pub fn blocks(self, mut f: impl FnMut(&NeighbourBlock<'a, P, V>)) {
+    pub fn blocks<const EQUAL_H: bool>(self, mut f: impl FnMut(&NeighbourBlock<'a, P, V>)) {
         let Some(first) = self.particles.first() else {
             return;
         };
@@ -353,24 +357,44 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
             r2: [0.0; BLOCK],
             len: 0,
         };
+        let reach2_a = self.support2 * self.h * self.h;
         for run in self.candidates.as_slice().chunks(BLOCK) {
             let mut len = 0;
             for &j in run {
                 let p = &self.particles[j as usize];
                 let dr = self.r - p.position();
                 let r2 = dr.norm2();
-                let hb = p.smoothing_length();
-                let h = if hb > self.h { hb } else { self.h };
+                let reach2 = if EQUAL_H {
+                    reach2_a
+                } else {
+                    let hb = p.smoothing_length();
+                    let h = if hb > self.h { hb } else { self.h };
+                    self.support2 * h * h
+                };
                 // len ≤ candidates seen < BLOCK, so `% BLOCK` changes nothing but lets the
                 // compiler drop the bounds checks
                 let k = len % BLOCK;
                 block.p[k] = p;
                 block.dr[k] = dr;
                 block.r2[k] = r2;
-                len += usize::from(r2 < self.support2 * h * h);
+                len += usize::from(r2 < reach2);
             }
             block.len = len;
             f(&block);
         }
     }
+}
+
+/// Whether every point with a finite position has the same smoothing length, so that
+/// [`Neighbours::blocks`] may skip reading h_b (`EQUAL_H`). Points at infinity (those packed out of
+/// a sum) never pass the neighbour test, so their h does not count.
+pub fn equal_smoothing_lengths<P: Located<V> + Sync, V: Vector>(points: &[P]) -> bool {
+    use rayon::prelude::*;
+    let finite_h = |p: &P| p.position().is_finite().then(|| p.smoothing_length());
+    let Some(h0) = points.iter().find_map(finite_h) else {
+        return true;
+    };
+    points
+        .par_iter()
+        .all(|p| finite_h(p).is_none_or(|h| h == h0))
 }

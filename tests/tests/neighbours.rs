@@ -2,13 +2,13 @@
 //! and the block sweeps of the SPH sums see exactly the neighbours the iterator yields.
 
 use glam::DVec2;
-use sphdem_core::neighbours::BLOCK;
+use sphdem_core::neighbours::{equal_smoothing_lengths, BLOCK};
 use sphdem_core::prelude::*;
 use sphdem_core::sph::pair_state::EndState;
 
-/// 400 scattered particles with h between h0 and 5h0/3 in a periodic 1 × 0.7 box; every
-/// `dem_every`-th one (if any) is a DEM particle.
-fn scattered(h0: f64, dem_every: u64) -> ParticleData<DVec2> {
+/// 400 scattered particles with h between h0 and (1 + `spread`)h0 in a periodic 1 × 0.7 box;
+/// every `dem_every`-th one (if any) is a DEM particle, with h = 2h0.
+fn scattered(h0: f64, spread: f64, dem_every: u64) -> ParticleData<DVec2> {
     let bounds = Boundaries {
         lower: DVec2::ZERO,
         upper: DVec2::new(1.0, 0.7),
@@ -27,9 +27,10 @@ fn scattered(h0: f64, dem_every: u64) -> ParticleData<DVec2> {
     let ps: Vec<_> = (0..400)
         .map(|i| {
             let r = DVec2::new(rnd(), 0.7 * rnd());
-            let mut p = Particle::sph(i, r, DVec2::ZERO, 1.0, 1.0, h0 * (1.0 + 2.0 / 3.0 * rnd()));
+            let mut p = Particle::sph(i, r, DVec2::ZERO, 1.0, 1.0, h0 * (1.0 + spread * rnd()));
             if dem_every > 0 && i % dem_every == 0 {
                 p.iam = Kind::Dem;
+                p.h = 2.0 * h0;
             }
             p
         })
@@ -46,7 +47,7 @@ fn scattered(h0: f64, dem_every: u64) -> ParticleData<DVec2> {
 
 #[test]
 fn cell_grid_matches_brute_force_with_periodic_images() {
-    let data = scattered(0.03, 0);
+    let data = scattered(0.03, 2.0 / 3.0, 0);
     let len = DVec2::new(1.0, 0.7);
     for (i, a) in data.locals().iter().enumerate() {
         let mut found: Vec<u64> = data.neighbours(i).map(|n| n.p.tag).collect();
@@ -66,17 +67,34 @@ fn cell_grid_matches_brute_force_with_periodic_images() {
     }
 }
 
-#[test]
-fn blocks_hold_the_iterators_neighbours_in_order_and_skip_particles_outside_the_sums() {
-    let data = scattered(0.06, 7);
+/// For each local particle, the (r_b, r_ab, |r_ab|²) of the neighbours its blocks hold.
+type Found = Vec<Vec<(DVec2, DVec2, f64)>>;
+
+/// The neighbours the block sweep over the packed `EndState`s of `data` finds.
+fn block_neighbours<const EQUAL_H: bool>(data: &ParticleData<DVec2>) -> Found {
     let mut packed = Vec::new();
     data.pack(&mut packed, EndState::of);
     let mut blocks = Vec::new();
     data.gather(&packed, &mut blocks, |_, _, neighbours| {
         let mut found = Vec::new();
-        neighbours.blocks(|block| found.extend(block.iter().map(|(b, dr, r2)| (b.r, dr, r2))));
+        neighbours
+            .blocks::<EQUAL_H>(|block| found.extend(block.iter().map(|(b, dr, r2)| (b.r, dr, r2))));
         found
     });
+    blocks
+}
+
+/// Whether the packed `EndState`s of `data` have one smoothing length.
+fn one_h(data: &ParticleData<DVec2>) -> bool {
+    let mut packed = Vec::new();
+    data.pack(&mut packed, EndState::of);
+    equal_smoothing_lengths(&packed)
+}
+
+#[test]
+fn blocks_hold_the_iterators_neighbours_in_order_and_skip_particles_outside_the_sums() {
+    let data = scattered(0.06, 2.0 / 3.0, 7);
+    let blocks = block_neighbours::<false>(&data);
     let (mut longest, mut dem_skipped) = (0, 0);
     for (i, got) in blocks.iter().enumerate() {
         // the iterator over the particles themselves, without the DEM ones; a DEM particle
@@ -104,4 +122,18 @@ fn blocks_hold_the_iterators_neighbours_in_order_and_skip_particles_outside_the_
         "neighbours span several blocks ({longest})"
     );
     assert!(dem_skipped > 0, "DEM particles were among the candidates");
+}
+
+#[test]
+fn with_one_smoothing_length_the_equal_h_test_finds_the_same_neighbours() {
+    // the DEM particles' h = 2h0 does not count: they are packed at infinity
+    let uniform = scattered(0.06, 0.0, 7);
+    assert!(one_h(&uniform), "one h among the particles in the sums");
+    assert!(!one_h(&scattered(0.06, 2.0 / 3.0, 7)), "scattered h");
+    let (general, equal) = (
+        block_neighbours::<false>(&uniform),
+        block_neighbours::<true>(&uniform),
+    );
+    assert!(general.iter().map(Vec::len).sum::<usize>() > 10 * general.len());
+    assert_eq!(general, equal);
 }
