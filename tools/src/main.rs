@@ -17,7 +17,9 @@ mod scale;
 use clap::{Parser, Subcommand, ValueEnum};
 use plot::{Plot, Series, PALETTE};
 use sphdem_io::{globals_file, naming};
-use sphdem_mpi::driver::{exit_on_error, run, write_initial, DriverError, RunArgs, SetupArgs};
+use sphdem_mpi::driver::{
+    exit_on_error, join_thread_pool, run, write_initial, DriverError, RunArgs, SetupArgs,
+};
 use std::path::{Path, PathBuf};
 use taylor_green::{decay, exact_decay, Case, Hooks, TaylorGreen};
 
@@ -544,15 +546,7 @@ fn new_project(name: &str, from: &str, projects: &Path) -> Result<(), DriverErro
 fn main() {
     let cli = Cli::parse();
     if let Some(n) = cli.threads {
-        if let Err(e) = rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build_global()
-        {
-            exit_on_error::<()>(
-                "sphdem",
-                Err(DriverError::Usage(format!("--threads {n}: {e}"))),
-            );
-        }
+        exit_on_error("sphdem", join_thread_pool(Some(n)));
     }
     let result = match &cli.command {
         Command::Validate {

@@ -5,12 +5,14 @@ mod processes;
 mod progress;
 mod run;
 mod setup;
+mod threads;
 
 pub use error::{exit_on_error, DriverError};
 use processes::{refuse_multiple_ranks, Processes};
 pub use progress::Progress;
 pub use run::{run, RunArgs, RunReport};
 pub use setup::{write_initial, SetupArgs};
+pub use threads::join_thread_pool;
 
 /// The directory part of a base name must exist (files are never written into a missing one).
 fn require_parent_dir(base: &str) -> Result<(), DriverError> {

@@ -1,7 +1,7 @@
 //! `run NAME STEP OUT`: continue from the restart of output STEP of NAME and write the outputs of
 //! OUT (seed section 2 and 5), with progress and ETA.
 
-use super::{DriverError, Processes, Progress};
+use super::{join_thread_pool, DriverError, Processes, Progress};
 use crate::decomposition::{owner, split_domain};
 use sphdem_core::diagnostics::{summarise, summarise_local};
 use sphdem_core::error::SimError;
@@ -235,11 +235,18 @@ impl Writer {
 /// Run the simulation of scheme `S` as `run` does, on every rank of the job, with the project's
 /// hooks made by `make_hooks` from the run's parameters. On several ranks an error is printed here,
 /// once, by the lowest rank that found it (rank 0 for errors every rank found) before any rank
-/// exits, and returned as [`DriverError::Reported`].
+/// exits, and returned as [`DriverError::Reported`]. Called on the program's main thread, which
+/// lives as long as the process, it makes that thread rayon's thread 0 ([`join_thread_pool`])
+/// unless the program built the pool before.
 pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     args: &RunArgs,
     make_hooks: impl FnOnce(&sphdem_core::params::Params) -> H,
 ) -> Result<RunReport, DriverError> {
+    // an existing pool (`sphdem --threads`, or an earlier run in this process) is kept; another
+    // thread (a test's, say) may end before the process, so it does not join
+    if std::thread::current().name() == Some("main") {
+        let _ = join_thread_pool(None);
+    }
     let processes = Processes::start()?;
     let result = run_on::<S, H>(&processes, args, make_hooks);
     match result {
