@@ -26,7 +26,7 @@ use crate::params::Params;
 use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
 use crate::scheme::Scheme;
 use crate::sph::continuity::dddt_term;
-use crate::sph::eos::tait_pressure;
+use crate::sph::eos::{tait_pressure, Exponent};
 use crate::sph::pair_state::{EndState, ForceState};
 use crate::sph::pressure::pressure_term;
 use crate::sph::shifting::ShiftSums;
@@ -247,7 +247,7 @@ impl<S: Scheme> Simulation<S> {
     /// added to `f`. Returns the smallest local timestep limit.
     fn compute_forces(&mut self) -> f64 {
         let p = &self.params;
-        let (prb, refd, gamma) = (p.prb, p.refd, p.gamma);
+        let (prb, refd, gamma) = (p.prb, p.refd, Exponent::new(p.gamma));
         self.data
             .for_each_all(|q| q.press = tait_pressure(q.dens, prb, refd, gamma));
         let mut states = std::mem::take(&mut self.force_states);

@@ -24,11 +24,13 @@ impl<V: Vector> Viscosity<V> for Monaghan {
     const DIFFUSION_FACTOR: f64 = 0.06;
     #[inline(always)]
     fn accel(pair: &Pair<V>, rho_a: f64, rho_b: f64, m_b: f64, k: &ViscConsts) -> (V, f64) {
-        // α v_sig w/(ρ_a + ρ_b) with α = K_M ν/(c h̄), v_sig = 2c, w = v̂_ab·r_ab/r: one division
+        // α v_sig w/(ρ_a + ρ_b) with α = K_M ν/(c h̄), v_sig = 2c, w = v̂_ab·r_ab/r: one division;
+        // 2 K_M ν is the same for every pair (computed once per loop)
         let vr = pair.dv.dot(pair.dr);
-        let inv = 1.0 / (pair.hbar * pair.r * (rho_a + rho_b));
-        let coeff = 2.0 * m_b * k.monaghan_k * k.nu * vr * inv;
-        let w_abs = (vr * inv * pair.hbar * (rho_a + rho_b)).abs();
+        let s = pair.hbar * (rho_a + rho_b);
+        let inv = 1.0 / (s * pair.r);
+        let coeff = (2.0 * k.monaghan_k * k.nu) * m_b * vr * inv;
+        let w_abs = (vr * inv * s).abs();
         (pair.grad_w * coeff, 2.0 * k.c + 2.0 * w_abs)
     }
 }
