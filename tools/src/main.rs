@@ -545,9 +545,8 @@ fn new_project(name: &str, from: &str, projects: &Path) -> Result<(), DriverErro
 
 fn main() {
     let cli = Cli::parse();
-    if let Some(n) = cli.threads {
-        exit_on_error("sphdem", join_thread_pool(Some(n)));
-    }
+    // before any parallel loop (setups use them too), so the pool is the one run() would make
+    exit_on_error("sphdem", join_thread_pool(cli.threads));
     let result = match &cli.command {
         Command::Validate {
             case: CaseName::TaylorGreen,
