@@ -340,7 +340,8 @@ fn bench(nx: &[usize], hfac: f64, dir: &Path) -> Result<(), DriverError> {
             hfac,
             ..Default::default()
         };
-        let d = decay(&case, 20)?;
+        // at every output time, so the worst error is the one `validate` reads from the outputs
+        let d = decay(&case, case.outstep as usize)?;
         let last = d.time.len() - 1;
         let worst = (1..d.time.len())
             .map(|i| d.max_v_error(i).abs())
