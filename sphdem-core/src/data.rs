@@ -124,7 +124,7 @@ impl<V: Vector> ParticleData<V> {
     #[inline(always)]
     pub fn neighbours(&self, i: usize) -> Neighbours<'_, Particle<V>, V> {
         let p = &self.particles[i];
-        Neighbours::new(self.lists.of(i), &self.particles, p.r, p.h, self.support)
+        Neighbours::new(&self.lists, i, &self.particles, p.r, p.h, self.support)
     }
 
     /// Replace the local particles (e.g. to insert or delete some in a hook); takes effect at once
@@ -250,7 +250,8 @@ impl<V: Vector> ParticleData<V> {
         out.clear();
         out.par_extend(packed[..self.n_local].par_iter().enumerate().map(|(i, a)| {
             let neighbours = Neighbours::new(
-                self.lists.of(i),
+                &self.lists,
+                i,
                 packed,
                 a.position(),
                 a.smoothing_length(),

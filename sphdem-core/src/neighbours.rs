@@ -196,6 +196,8 @@ pub trait Located<V: Vector> {
 pub struct VerletLists {
     start: Vec<u32>,
     list: Vec<u32>,
+    /// The number of points of the grid the lists were built from: every index is below it.
+    points: usize,
     /// The lists of each chunk of particles, built in parallel, then joined into `list`.
     pieces: Vec<Vec<u32>>,
 }
@@ -249,6 +251,7 @@ impl VerletLists {
         for i in 0..n {
             self.start[i + 1] += self.start[i];
         }
+        self.points = grid.entries.len();
         self.list.clear();
         for piece in &self.pieces {
             self.list.extend_from_slice(piece);
@@ -259,6 +262,11 @@ impl VerletLists {
     #[inline(always)]
     pub fn of(&self, i: usize) -> &[u32] {
         &self.list[self.start[i] as usize..self.start[i + 1] as usize]
+    }
+
+    /// The number of points the lists index into (every candidate is below it).
+    pub fn points(&self) -> usize {
+        self.points
     }
 }
 
@@ -273,11 +281,28 @@ pub struct Neighbours<'a, P, V: Vector> {
 }
 
 impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
-    /// The neighbours of a particle at `r` with smoothing length `h` among `candidates`.
+    /// The neighbours of particle `i`, at `r` with smoothing length `h`, among its candidates in
+    /// `lists`, which index into `particles`.
+    ///
+    /// Panics unless `particles` holds every point the lists were built from, which is what lets
+    /// the sweeps read candidates without a bounds check.
     #[inline(always)]
-    pub fn new(candidates: &'a [u32], particles: &'a [P], r: V, h: f64, support: f64) -> Self {
+    pub fn new(
+        lists: &'a VerletLists,
+        i: usize,
+        particles: &'a [P],
+        r: V,
+        h: f64,
+        support: f64,
+    ) -> Self {
+        assert!(
+            particles.len() >= lists.points,
+            "the neighbour lists index {} points, but only {} are given",
+            lists.points,
+            particles.len()
+        );
         Neighbours {
-            candidates: candidates.iter(),
+            candidates: lists.of(i).iter(),
             particles,
             r,
             h,
@@ -358,26 +383,38 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
             len: 0,
         };
         let reach2_a = self.support2 * self.h * self.h;
+        // Every candidate is written to the next free slot and the slot is kept only for a
+        // neighbour. `len` ≤ candidates seen < BLOCK, so `% BLOCK` changes nothing but lets the
+        // compiler drop the bounds checks.
+        let put = |block: &mut NeighbourBlock<'a, P, V>, j: u32, len: &mut usize| {
+            // SAFETY: the candidates come from `VerletLists`, whose indices are all below
+            // `points`, and `new` checked that `particles` holds that many.
+            let p = unsafe { self.particles.get_unchecked(j as usize) };
+            let dr = self.r - p.position();
+            let r2 = dr.norm2();
+            let reach2 = if EQUAL_H {
+                reach2_a
+            } else {
+                let hb = p.smoothing_length();
+                let h = if hb > self.h { hb } else { self.h };
+                self.support2 * h * h
+            };
+            let k = *len % BLOCK;
+            block.p[k] = p;
+            block.dr[k] = dr;
+            block.r2[k] = r2;
+            *len += usize::from(r2 < reach2);
+        };
         for run in self.candidates.as_slice().chunks(BLOCK) {
             let mut len = 0;
-            for &j in run {
-                let p = &self.particles[j as usize];
-                let dr = self.r - p.position();
-                let r2 = dr.norm2();
-                let reach2 = if EQUAL_H {
-                    reach2_a
-                } else {
-                    let hb = p.smoothing_length();
-                    let h = if hb > self.h { hb } else { self.h };
-                    self.support2 * h * h
-                };
-                // len ≤ candidates seen < BLOCK, so `% BLOCK` changes nothing but lets the
-                // compiler drop the bounds checks
-                let k = len % BLOCK;
-                block.p[k] = p;
-                block.dr[k] = dr;
-                block.r2[k] = r2;
-                len += usize::from(r2 < reach2);
+            // two candidates per pass: half the loop overhead of the filter
+            let mut pairs = run.chunks_exact(2);
+            for two in pairs.by_ref() {
+                put(&mut block, two[0], &mut len);
+                put(&mut block, two[1], &mut len);
+            }
+            if let [j] = pairs.remainder() {
+                put(&mut block, *j, &mut len);
             }
             block.len = len;
             f(&block);

@@ -137,3 +137,28 @@ fn with_one_smoothing_length_the_equal_h_test_finds_the_same_neighbours() {
     assert!(general.iter().map(Vec::len).sum::<usize>() > 10 * general.len());
     assert_eq!(general, equal);
 }
+
+#[test]
+#[should_panic(expected = "the neighbour lists index 3 points, but only 2 are given")]
+fn neighbours_refuse_an_array_shorter_than_the_lists_index() {
+    use sphdem_core::neighbours::{CellGrid, Neighbours, VerletLists};
+    let points = [
+        DVec2::new(0.1, 0.1),
+        DVec2::new(0.2, 0.1),
+        DVec2::new(0.1, 0.2),
+    ];
+    let mut grid = CellGrid::default();
+    grid.reshape(DVec2::ZERO, DVec2::ONE, 0.5);
+    grid.fill(points.len(), |i| (points[i], 0.1));
+    let mut lists = VerletLists::default();
+    lists.build(&grid, points.len(), |i| points[i], 0.5);
+    let states: Vec<EndState<DVec2>> = (0..2)
+        .map(|i| EndState {
+            r: points[i],
+            h: 0.1,
+            ..Default::default()
+        })
+        .collect();
+    // the lists of point 0 hold point 2, which the two states lack
+    let _ = Neighbours::new(&lists, 0, &states, points[0], 0.1, 2.0);
+}
