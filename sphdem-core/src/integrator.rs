@@ -21,6 +21,7 @@ use crate::globals::Globals;
 use crate::halo::Halo;
 use crate::hooks::CustomSim;
 use crate::kernel::{KernelShape, Normalised, ScaledKernel};
+use crate::lanes::{F64x2, Lanes, Real};
 use crate::neighbours::equal_smoothing_lengths;
 use crate::params::Params;
 use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
@@ -64,30 +65,31 @@ pub struct Simulation<S: Scheme> {
     _scheme: PhantomData<S>,
 }
 
-/// The symmetrised pair quantities of (a, b) for kernel `K`, with a's kernel factors `ka` (h_a
-/// included) and velocity `vhat_a`, b's smoothing length `h_b` and velocity `vhat_b`:
-/// ∇W_ab = r_ab (F(r, h_a) + F(r, h_b))/2 and h̄ = (h_a + h_b)/2. With `EQUAL_H` (h_b = h_a for
-/// every pair of the sweep) these are F(r, h_a) and h_a, the same values without reading h_b.
+/// The symmetrised pair quantities of (a, b) for kernel `K` (of one pair, or of two side by side),
+/// with a's kernel factors `ka` (h_a included) and velocity `vhat_a`, b's smoothing length `h_b`
+/// and velocity `vhat_b`: ∇W_ab = r_ab (F(r, h_a) + F(r, h_b))/2 and h̄ = (h_a + h_b)/2. With
+/// `EQUAL_H` (h_b = h_a for every pair of the sweep) these are F(r, h_a) and h_a, the same values
+/// without reading h_b.
 #[inline(always)]
-fn pair<K: Normalised<V>, V: Vector, const EQUAL_H: bool>(
-    ka: &ScaledKernel,
-    vhat_a: V,
-    h_b: f64,
-    vhat_b: V,
-    dr: V,
-    r: f64,
-) -> Pair<V> {
-    let f = if EQUAL_H || ka.h == h_b {
+fn pair<K: Normalised<V>, V: Vector, W: crate::lanes::PairVector, const EQUAL_H: bool>(
+    ka: &ScaledKernel<W::R>,
+    vhat_a: W,
+    h_b: W::R,
+    vhat_b: W,
+    dr: W,
+    r: W::R,
+) -> Pair<W> {
+    let f = if EQUAL_H {
         ka.f::<K>(r)
     } else {
-        0.5 * (ka.f::<K>(r) + K::f(r, h_b))
+        (ka.f::<K>(r) + ScaledKernel::new::<K, V>(h_b).f::<K>(r)) * 0.5
     };
     Pair {
         dr,
         r,
         dv: vhat_a - vhat_b,
         grad_w: dr * f,
-        hbar: if EQUAL_H { ka.h } else { 0.5 * (ka.h + h_b) },
+        hbar: if EQUAL_H { ka.h } else { (ka.h + h_b) * 0.5 },
     }
 }
 
@@ -295,38 +297,45 @@ impl<S: Scheme> Simulation<S> {
         let inv_w_psep = self.inv_w_psep;
         let locals = self.data.locals();
         self.data.gather(states, forces, |i, a, neighbours| {
-            let mut sum = ForceSum {
-                hbar: a.h,
-                ..Default::default()
-            };
             if locals[i].iam != Kind::Sph {
-                return sum;
+                return ForceSum {
+                    hbar: a.h,
+                    ..Default::default()
+                };
             }
-            let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h);
-            neighbours.blocks::<EQUAL_H>(|block| {
-                for (b, dr, r2) in block.iter() {
+            // two neighbours per instruction: a's state in both lanes, b and b' side by side
+            let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x2>();
+            let (a2, pad) = (ForceState::lanes(a, a), a.weightless());
+            let (mut fp, mut fv) = (Lanes::<S::V>::default(), Lanes::<S::V>::default());
+            let (mut vsig, mut hbar) = (F64x2::splat(0.0), F64x2::splat(a.h));
+            neighbours.blocks::<EQUAL_H>(&pad, |block| {
+                for ([b0, b1], dr, r2) in block.pairs() {
+                    let b = ForceState::lanes(b0, b1);
                     let r = r2.sqrt();
-                    let pr = pair::<S::Kernel, S::V, EQUAL_H>(&ka, a.vhat, b.h, b.vhat, dr, r);
+                    let pr = pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r);
                     let anticlumping = if S::ANTICLUMPING {
                         Some(<S::Kernel as KernelShape>::k(r / pr.hbar) * inv_w_psep)
                     } else {
                         None
                     };
-                    sum.fp += pressure_term(&pr, b.mass, a.pdr2, b.pdr2, anticlumping);
-                    let (fv, vsig) = S::Viscosity::accel(&pr, a.dens, b.dens, b.mass, &visc);
-                    sum.fv += fv;
-                    // plain comparisons: f64::max/min's NaN handling costs three
-                    // instructions on the loop's critical path, and neither can be NaN here
-                    if vsig > sum.vsig {
-                        sum.vsig = vsig;
-                    }
+                    fp += pressure_term(&pr, b.mass, a2.pdr2, b.pdr2, anticlumping);
+                    let (accel, v) = S::Viscosity::accel(&pr, a2.dens, b.dens, b.mass, &visc);
+                    fv += accel;
+                    // plain comparisons (neither can be NaN here): f64::max/min's NaN handling
+                    // costs three instructions on the loop's critical path
+                    vsig = v.larger(vsig);
                     // with one h, h̄ = h_a: the initial value
-                    if !EQUAL_H && pr.hbar < sum.hbar {
-                        sum.hbar = pr.hbar;
+                    if !EQUAL_H {
+                        hbar = pr.hbar.smaller(hbar);
                     }
                 }
             });
-            sum
+            ForceSum {
+                fp: fp.sum(),
+                fv: fv.sum(),
+                vsig: vsig.largest(),
+                hbar: hbar.smallest(),
+            }
         });
     }
 
@@ -354,23 +363,32 @@ impl<S: Scheme> Simulation<S> {
     ) {
         let locals = self.data.locals();
         self.data.gather(states, sums, |i, a, neighbours| {
-            let mut dddt = 0.0;
-            let mut shift = ShiftSums::default();
             if !if_sph_or_sph_boundary(&locals[i]) {
-                return (dddt, shift);
+                return (0.0, ShiftSums::default());
             }
-            let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h);
-            neighbours.blocks::<EQUAL_H>(|block| {
-                for (b, dr, r2) in block.iter() {
-                    let pr =
-                        pair::<S::Kernel, S::V, EQUAL_H>(&ka, a.vhat, b.h, b.vhat, dr, r2.sqrt());
+            // two neighbours per instruction: a's state in both lanes, b and b' side by side
+            let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x2>();
+            let (a2, pad) = (EndState::lanes(a, a), a.weightless());
+            let mut dddt = F64x2::splat(0.0);
+            let mut shift = ShiftSums::<Lanes<S::V>>::default();
+            neighbours.blocks::<EQUAL_H>(&pad, |block| {
+                for ([b0, b1], dr, r2) in block.pairs() {
+                    let b = EndState::lanes(b0, b1);
+                    let pr = pair::<S::Kernel, S::V, _, EQUAL_H>(
+                        &ka,
+                        a2.vhat,
+                        b.h,
+                        b.vhat,
+                        dr,
+                        r2.sqrt(),
+                    );
                     dddt += dddt_term(&pr, b.mass);
                     if S::PARTICLE_SHIFTING {
-                        shift.add(&pr, b.vol, a.v - b.v, a.dens - b.dens);
+                        shift.add(&pr, b.vol, a2.v - b.v, a2.dens - b.dens);
                     }
                 }
             });
-            (dddt, shift)
+            (dddt.sum(), shift.sum())
         });
     }
 }

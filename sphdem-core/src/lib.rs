@@ -17,6 +17,7 @@ pub mod halo;
 pub mod hooks;
 pub mod integrator;
 pub mod kernel;
+pub mod lanes;
 pub mod neighbours;
 pub mod params;
 pub mod particle;

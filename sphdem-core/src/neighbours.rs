@@ -9,6 +9,7 @@
 //! a skin, so the lists stay valid while no particle has moved more than half the skin and the
 //! pair loops visit only ~1.5× the true neighbours. The grid knows nothing of SPH.
 
+use crate::lanes::{F64x2, Lanes};
 use crate::vector::Vector;
 
 /// What the grid stores for each particle: read sequentially in the pair loops.
@@ -340,7 +341,8 @@ impl<'a, P: Located<V>, V: Vector> Iterator for Neighbours<'a, P, V> {
 pub const BLOCK: usize = 32;
 
 /// The neighbours found among up to [`BLOCK`] consecutive candidates of one particle, packed at
-/// the front in candidate order: the neighbour, r_ab and |r_ab|².
+/// the front in candidate order: the neighbour, r_ab and |r_ab|². An odd number of neighbours is
+/// followed by the pad that [`Neighbours::blocks`] was given, so they can be read in pairs.
 #[derive(Copy, Clone, Debug)]
 pub struct NeighbourBlock<'a, P, V: Vector> {
     p: [&'a P; BLOCK],
@@ -360,6 +362,21 @@ impl<'a, P, V: Vector> NeighbourBlock<'a, P, V> {
             .zip(&self.r2[..n])
             .map(|((p, dr), r2)| (*p, *dr, *r2))
     }
+
+    /// The neighbours two at a time, side by side: ([b, b'], r_ab in lanes, |r_ab|² in lanes).
+    /// With an odd number the last pair ends with the pad.
+    #[inline(always)]
+    pub fn pairs(&self) -> impl Iterator<Item = ([&'a P; 2], Lanes<V>, F64x2)> + '_ {
+        (0..self.len.div_ceil(2)).map(|k| {
+            // 2k + 1 ≤ len ≤ BLOCK, and len < BLOCK when odd: `% BLOCK` only drops bounds checks
+            let (i, j) = ((2 * k) % BLOCK, (2 * k + 1) % BLOCK);
+            (
+                [self.p[i], self.p[j]],
+                Lanes::new(self.dr[i], self.dr[j]),
+                F64x2::new(self.r2[i], self.r2[j]),
+            )
+        })
+    }
 }
 
 impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
@@ -371,13 +388,21 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     /// With `EQUAL_H` the caller promises that every candidate that can pass the test has the
     /// smoothing length of this particle (see [`equal_smoothing_lengths`]), so the test is
     /// |r_ab|² < (support·h_a)², the same result without reading h_b.
+    ///
+    /// An odd number of neighbours in a block is followed by `pad` at r_ab = (h_a, 0, 0), for
+    /// [`NeighbourBlock::pairs`]: a pad that adds nothing to the sums (a weightless copy of the
+    /// particle, say) leaves them unchanged.
     #[inline(always)]
-    pub fn blocks<const EQUAL_H: bool>(self, mut f: impl FnMut(&NeighbourBlock<'a, P, V>)) {
-        let Some(first) = self.particles.first() else {
-            return;
-        };
+    pub fn blocks<'b, const EQUAL_H: bool>(
+        self,
+        pad: &'b P,
+        mut f: impl FnMut(&NeighbourBlock<'b, P, V>),
+    ) where
+        'a: 'b,
+    {
+        let pad_dr = V::from_slice(&[self.h, 0.0, 0.0]);
         let mut block = NeighbourBlock {
-            p: [first; BLOCK],
+            p: [pad; BLOCK],
             dr: [V::ZERO; BLOCK],
             r2: [0.0; BLOCK],
             len: 0,
@@ -386,7 +411,7 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
         // Every candidate is written to the next free slot and the slot is kept only for a
         // neighbour. `len` ≤ candidates seen < BLOCK, so `% BLOCK` changes nothing but lets the
         // compiler drop the bounds checks.
-        let put = |block: &mut NeighbourBlock<'a, P, V>, j: u32, len: &mut usize| {
+        let put = |block: &mut NeighbourBlock<'b, P, V>, j: u32, len: &mut usize| {
             // SAFETY: the candidates come from `VerletLists`, whose indices are all below
             // `points`, and `new` checked that `particles` holds that many.
             let p = unsafe { self.particles.get_unchecked(j as usize) };
@@ -415,6 +440,13 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
             }
             if let [j] = pairs.remainder() {
                 put(&mut block, *j, &mut len);
+            }
+            if len % 2 == 1 {
+                // len < BLOCK when odd
+                let k = len % BLOCK;
+                block.p[k] = pad;
+                block.dr[k] = pad_dr;
+                block.r2[k] = pad_dr.norm2();
             }
             block.len = len;
             f(&block);

@@ -2,7 +2,8 @@
 //! finite, checked by numerical quadrature on a fine grid in each dimension it supports.
 
 use glam::{DVec2, DVec3};
-use sphdem_core::kernel::{CubicSpline, Hann, Normalised, Quintic, Wendland};
+use sphdem_core::kernel::{CubicSpline, Hann, KernelShape, Normalised, Quintic, Wendland};
+use sphdem_core::lanes::F64x2;
 use sphdem_core::vector::{Vec1, Vector};
 
 /// ∫ W dV over a Cartesian grid of spacing h·support/n (midpoint rule), for h = 0.7.
@@ -99,4 +100,33 @@ fn monaghan_factor_matches_original_for_2d_cubic() {
         "{}",
         k.monaghan_k
     );
+}
+
+/// K, K' and K'/q of kernel `K` for two q side by side are, lane by lane, exactly the values for
+/// each q alone, on both sides of every piece boundary and beyond the support.
+fn lanes_match_scalars<K: KernelShape>() {
+    let qs: Vec<f64> = (1..=70).map(|i| i as f64 * 0.05).collect();
+    for pair in qs.windows(2) {
+        let q2 = F64x2::new(pair[0], pair[1]);
+        let lanes = [K::k(q2), K::dk(q2), K::dk_over_q(q2)].map(F64x2::lanes);
+        for (k, &q) in pair.iter().enumerate() {
+            let alone = [K::k(q), K::dk(q), K::dk_over_q(q)];
+            for (f, value) in alone.iter().enumerate() {
+                assert_eq!(
+                    lanes[f][k].to_bits(),
+                    value.to_bits(),
+                    "{} f{f}({q})",
+                    K::NAME
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn kernels_on_two_lanes_equal_the_scalar_kernels() {
+    lanes_match_scalars::<CubicSpline>();
+    lanes_match_scalars::<Wendland>();
+    lanes_match_scalars::<Quintic>();
+    lanes_match_scalars::<Hann>();
 }

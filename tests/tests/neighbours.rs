@@ -1,7 +1,9 @@
 //! The cell-grid neighbour search finds exactly the pairs a brute-force periodic search finds,
-//! and the block sweeps of the SPH sums see exactly the neighbours the iterator yields.
+//! and the block sweeps of the SPH sums see exactly the neighbours the iterator yields, one or two
+//! at a time.
 
 use glam::DVec2;
+use sphdem_core::lanes::PairVector;
 use sphdem_core::neighbours::{equal_smoothing_lengths, BLOCK};
 use sphdem_core::prelude::*;
 use sphdem_core::sph::pair_state::EndState;
@@ -70,18 +72,41 @@ fn cell_grid_matches_brute_force_with_periodic_images() {
 /// For each local particle, the (r_b, r_ab, |r_ab|²) of the neighbours its blocks hold.
 type Found = Vec<Vec<(DVec2, DVec2, f64)>>;
 
-/// The neighbours the block sweep over the packed `EndState`s of `data` finds.
-fn block_neighbours<const EQUAL_H: bool>(data: &ParticleData<DVec2>) -> Found {
+/// The neighbours the block sweep over the packed `EndState`s of `data` finds, and the number of
+/// blocks with an odd number of neighbours. Checks on the way that the blocks read two at a time
+/// (as the sums read them) hold the same neighbours in the same order, an odd count completed by
+/// the pad at r_ab = (h_a, 0).
+fn block_neighbours<const EQUAL_H: bool>(data: &ParticleData<DVec2>) -> (Found, usize) {
     let mut packed = Vec::new();
     data.pack(&mut packed, EndState::of);
     let mut blocks = Vec::new();
-    data.gather(&packed, &mut blocks, |_, _, neighbours| {
-        let mut found = Vec::new();
-        neighbours
-            .blocks::<EQUAL_H>(|block| found.extend(block.iter().map(|(b, dr, r2)| (b.r, dr, r2))));
-        found
+    data.gather(&packed, &mut blocks, |_, a, neighbours| {
+        let pad = a.weightless();
+        let (mut found, mut odd) = (Vec::new(), 0);
+        neighbours.blocks::<EQUAL_H>(&pad, |block| {
+            let single: Vec<_> = block.iter().collect();
+            let paired: Vec<_> = block
+                .pairs()
+                .flat_map(|(b, dr, r2)| {
+                    let (x, y, r2) = (dr.component(0).lanes(), dr.component(1).lanes(), r2.lanes());
+                    [0, 1].map(|k| (b[k], DVec2::new(x[k], y[k]), r2[k]))
+                })
+                .collect();
+            assert_eq!(paired.len(), single.len().next_multiple_of(2));
+            for (p, s) in paired.iter().zip(&single) {
+                assert!(std::ptr::eq(p.0, s.0) && (p.1, p.2) == (s.1, s.2));
+            }
+            if let Some(&(b, dr, r2)) = paired.get(single.len()) {
+                odd += 1;
+                assert!(std::ptr::eq(b, &pad), "the last of an odd block is the pad");
+                assert_eq!((dr, r2), (DVec2::new(a.h, 0.0), a.h * a.h));
+            }
+            found.extend(single.iter().map(|(b, dr, r2)| (b.r, *dr, *r2)));
+        });
+        (found, odd)
     });
-    blocks
+    let odd = blocks.iter().map(|b| b.1).sum();
+    (blocks.into_iter().map(|b| b.0).collect(), odd)
 }
 
 /// Whether the packed `EndState`s of `data` have one smoothing length.
@@ -94,7 +119,8 @@ fn one_h(data: &ParticleData<DVec2>) -> bool {
 #[test]
 fn blocks_hold_the_iterators_neighbours_in_order_and_skip_particles_outside_the_sums() {
     let data = scattered(0.06, 2.0 / 3.0, 7);
-    let blocks = block_neighbours::<false>(&data);
+    let (blocks, odd) = block_neighbours::<false>(&data);
+    assert!(odd > 0, "some blocks have an odd number of neighbours");
     let (mut longest, mut dem_skipped) = (0, 0);
     for (i, got) in blocks.iter().enumerate() {
         // the iterator over the particles themselves, without the DEM ones; a DEM particle
@@ -131,8 +157,8 @@ fn with_one_smoothing_length_the_equal_h_test_finds_the_same_neighbours() {
     assert!(one_h(&uniform), "one h among the particles in the sums");
     assert!(!one_h(&scattered(0.06, 2.0 / 3.0, 7)), "scattered h");
     let (general, equal) = (
-        block_neighbours::<false>(&uniform),
-        block_neighbours::<true>(&uniform),
+        block_neighbours::<false>(&uniform).0,
+        block_neighbours::<true>(&uniform).0,
     );
     assert!(general.iter().map(Vec::len).sum::<usize>() > 10 * general.len());
     assert_eq!(general, equal);

@@ -4,6 +4,7 @@
 //! σ_1 = 1, σ_2 = 15/(7π), σ_3 = 3/(2π).
 
 use super::{KernelShape, Normalised};
+use crate::lanes::Real;
 use crate::vector::Vec1;
 use glam::{DVec2, DVec3};
 use std::f64::consts::PI;
@@ -16,37 +17,25 @@ impl KernelShape for CubicSpline {
     const SUPPORT: f64 = 2.0;
     const NAME: &'static str = "cubic spline";
     #[inline(always)]
-    fn k(q: f64) -> f64 {
-        if q <= 1.0 {
-            2.0 / 3.0 - q * q + 0.5 * q * q * q
-        } else if q <= 2.0 {
-            let t = 2.0 - q;
-            t * t * t / 6.0
-        } else {
-            0.0
-        }
+    fn k<R: Real>(q: R) -> R {
+        let t = R::splat(2.0) - q;
+        let inner = R::splat(2.0 / 3.0) - q * q + R::splat(0.5) * q * q * q;
+        let outer = q.select_le(2.0, t * t * t / R::splat(6.0), R::splat(0.0));
+        q.select_le(1.0, inner, outer)
     }
     #[inline(always)]
-    fn dk(q: f64) -> f64 {
-        if q <= 1.0 {
-            -2.0 * q + 1.5 * q * q
-        } else if q <= 2.0 {
-            let t = 2.0 - q;
-            -0.5 * t * t
-        } else {
-            0.0
-        }
+    fn dk<R: Real>(q: R) -> R {
+        let t = R::splat(2.0) - q;
+        let inner = R::splat(-2.0) * q + R::splat(1.5) * q * q;
+        let outer = q.select_le(2.0, R::splat(-0.5) * t * t, R::splat(0.0));
+        q.select_le(1.0, inner, outer)
     }
     #[inline(always)]
-    fn dk_over_q(q: f64) -> f64 {
-        if q <= 1.0 {
-            -2.0 + 1.5 * q
-        } else if q <= 2.0 {
-            let t = 2.0 - q;
-            -0.5 * t * t / q
-        } else {
-            0.0
-        }
+    fn dk_over_q<R: Real>(q: R) -> R {
+        let t = R::splat(2.0) - q;
+        let inner = R::splat(-2.0) + R::splat(1.5) * q;
+        let outer = q.select_le(2.0, R::splat(-0.5) * t * t / q, R::splat(0.0));
+        q.select_le(1.0, inner, outer)
     }
 }
 

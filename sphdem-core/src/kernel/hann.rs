@@ -4,6 +4,7 @@
 //! σ_1 = 1/4, σ_2 = 1/(4π − 16/π), σ_3 = 1/(32π/3 − 64/π) (from ∫_0^2 q²cos(πq/2) dq = −16/π²).
 
 use super::{KernelShape, Normalised};
+use crate::lanes::Real;
 use crate::vector::Vec1;
 use glam::{DVec2, DVec3};
 use std::f64::consts::PI;
@@ -16,20 +17,14 @@ impl KernelShape for Hann {
     const SUPPORT: f64 = 2.0;
     const NAME: &'static str = "Hann";
     #[inline(always)]
-    fn k(q: f64) -> f64 {
-        if q < 2.0 {
-            1.0 + (0.5 * PI * q).cos()
-        } else {
-            0.0
-        }
+    fn k<R: Real>(q: R) -> R {
+        let value = q.map(|q| 1.0 + (0.5 * PI * q).cos());
+        q.select_lt(2.0, value, R::splat(0.0))
     }
     #[inline(always)]
-    fn dk(q: f64) -> f64 {
-        if q < 2.0 {
-            -0.5 * PI * (0.5 * PI * q).sin()
-        } else {
-            0.0
-        }
+    fn dk<R: Real>(q: R) -> R {
+        let value = q.map(|q| -0.5 * PI * (0.5 * PI * q).sin());
+        q.select_lt(2.0, value, R::splat(0.0))
     }
 }
 

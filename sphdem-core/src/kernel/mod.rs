@@ -25,6 +25,7 @@ pub use hann::Hann;
 pub use quintic::Quintic;
 pub use wendland::Wendland;
 
+use crate::lanes::Real;
 use crate::vector::Vector;
 
 /// The dimensionless shape K(q) of a kernel with compact support `SUPPORT` (in units of h).
@@ -33,13 +34,14 @@ pub trait KernelShape: Send + Sync + 'static {
     const SUPPORT: f64;
     /// Human-readable name, written to file headers and reports.
     const NAME: &'static str;
-    /// Unnormalised shape K(q) for q ≥ 0 (zero beyond the support).
-    fn k(q: f64) -> f64;
+    /// Unnormalised shape K(q) for q ≥ 0 (zero beyond the support), for one q or several
+    /// ([`Real`]: every branch is a lane-wise select).
+    fn k<R: Real>(q: R) -> R;
     /// Derivative K'(q) (zero beyond the support).
-    fn dk(q: f64) -> f64;
+    fn dk<R: Real>(q: R) -> R;
     /// K'(q)/q for q > 0, which kernels with a closed form override to avoid the division.
     #[inline(always)]
-    fn dk_over_q(q: f64) -> f64 {
+    fn dk_over_q<R: Real>(q: R) -> R {
         Self::dk(q) / q
     }
 }
@@ -77,33 +79,46 @@ pub trait Normalised<V: Vector>: KernelShape {
 }
 
 /// The kernel of one smoothing length with its factors precomputed, so a pair sum evaluates
-/// F(r, h) = σ_d h^{-(d+2)} K'(q)/q with no division or power.
+/// F(r, h) = σ_d h^{-(d+2)} K'(q)/q with no division or power; for one h, or for several
+/// ([`Real`] lanes).
 #[derive(Copy, Clone, Debug)]
-pub struct ScaledKernel {
+pub struct ScaledKernel<R = f64> {
     /// h.
-    pub h: f64,
+    pub h: R,
     /// 1/h.
-    pub inv_h: f64,
+    pub inv_h: R,
     /// σ_d h^{-(d+2)}.
-    pub f_scale: f64,
+    pub f_scale: R,
 }
 
-impl ScaledKernel {
-    /// The factors of kernel `K` in the dimension of `V` for smoothing length `h`.
+impl<R: Real> ScaledKernel<R> {
+    /// The factors of kernel `K` in the dimension of `V` for smoothing length `h` (lane by lane).
     #[inline(always)]
-    pub fn new<K: Normalised<V>, V: Vector>(h: f64) -> Self {
-        let inv_h = 1.0 / h;
+    pub fn new<K: Normalised<V>, V: Vector>(h: R) -> Self {
+        let inv_h = R::splat(1.0) / h;
         ScaledKernel {
             h,
             inv_h,
-            f_scale: K::SIGMA * inv_h.powi(V::NDIM as i32 + 2),
+            f_scale: inv_h.map(|x| K::SIGMA * x.powi(V::NDIM as i32 + 2)),
         }
     }
 
     /// F(r, h), so that ∇_a W = r_ab F.
     #[inline(always)]
-    pub fn f<K: KernelShape>(&self, r: f64) -> f64 {
+    pub fn f<K: KernelShape>(&self, r: R) -> R {
         self.f_scale * K::dk_over_q(r * self.inv_h)
+    }
+}
+
+impl ScaledKernel<f64> {
+    /// The same factors in every lane of `R`.
+    #[inline(always)]
+    pub fn splat<R: Real>(&self) -> ScaledKernel<R> {
+        ScaledKernel {
+            h: R::splat(self.h),
+            inv_h: R::splat(self.inv_h),
+            f_scale: R::splat(self.f_scale),
+        }
     }
 }
 

@@ -4,6 +4,7 @@
 //! σ_1 = 1/120, σ_2 = 7/(478π), σ_3 = 1/(120π). (The original had the 2D value only.)
 
 use super::{KernelShape, Normalised};
+use crate::lanes::Real;
 use crate::vector::Vec1;
 use glam::{DVec2, DVec3};
 use std::f64::consts::PI;
@@ -13,35 +14,30 @@ use std::f64::consts::PI;
 pub struct Quintic;
 
 #[inline(always)]
-fn pos5(x: f64) -> f64 {
-    if x > 0.0 {
-        let x2 = x * x;
-        x2 * x2 * x
-    } else {
-        0.0
-    }
+fn pos5<R: Real>(x: R) -> R {
+    let x2 = x * x;
+    x.select_le(0.0, R::splat(0.0), x2 * x2 * x)
 }
 
 #[inline(always)]
-fn pos4(x: f64) -> f64 {
-    if x > 0.0 {
-        let x2 = x * x;
-        x2 * x2
-    } else {
-        0.0
-    }
+fn pos4<R: Real>(x: R) -> R {
+    let x2 = x * x;
+    x.select_le(0.0, R::splat(0.0), x2 * x2)
 }
 
 impl KernelShape for Quintic {
     const SUPPORT: f64 = 3.0;
     const NAME: &'static str = "quintic spline";
     #[inline(always)]
-    fn k(q: f64) -> f64 {
-        pos5(3.0 - q) - 6.0 * pos5(2.0 - q) + 15.0 * pos5(1.0 - q)
+    fn k<R: Real>(q: R) -> R {
+        let s = |a: f64| R::splat(a) - q;
+        pos5(s(3.0)) - R::splat(6.0) * pos5(s(2.0)) + R::splat(15.0) * pos5(s(1.0))
     }
     #[inline(always)]
-    fn dk(q: f64) -> f64 {
-        -5.0 * (pos4(3.0 - q) - 6.0 * pos4(2.0 - q) + 15.0 * pos4(1.0 - q))
+    fn dk<R: Real>(q: R) -> R {
+        let s = |a: f64| R::splat(a) - q;
+        R::splat(-5.0)
+            * (pos4(s(3.0)) - R::splat(6.0) * pos4(s(2.0)) + R::splat(15.0) * pos4(s(1.0)))
     }
 }
 

@@ -6,6 +6,7 @@
 //! so it is not implemented for 1D.
 
 use super::{KernelShape, Normalised};
+use crate::lanes::Real;
 use glam::{DVec2, DVec3};
 use std::f64::consts::PI;
 
@@ -17,33 +18,21 @@ impl KernelShape for Wendland {
     const SUPPORT: f64 = 2.0;
     const NAME: &'static str = "Wendland C2";
     #[inline(always)]
-    fn k(q: f64) -> f64 {
-        if q < 2.0 {
-            let t = 2.0 - q;
-            let t2 = t * t;
-            t2 * t2 * (1.0 + 2.0 * q)
-        } else {
-            0.0
-        }
+    fn k<R: Real>(q: R) -> R {
+        let t = R::splat(2.0) - q;
+        let t2 = t * t;
+        q.select_lt(2.0, t2 * t2 * (R::splat(1.0) + q * 2.0), R::splat(0.0))
     }
     #[inline(always)]
-    fn dk(q: f64) -> f64 {
+    fn dk<R: Real>(q: R) -> R {
         // d/dq [(2-q)^4 (1+2q)] = -4(2-q)^3(1+2q) + 2(2-q)^4 = -10 q (2-q)^3
-        if q < 2.0 {
-            let t = 2.0 - q;
-            -10.0 * q * t * t * t
-        } else {
-            0.0
-        }
+        let t = R::splat(2.0) - q;
+        q.select_lt(2.0, R::splat(-10.0) * q * t * t * t, R::splat(0.0))
     }
     #[inline(always)]
-    fn dk_over_q(q: f64) -> f64 {
-        if q < 2.0 {
-            let t = 2.0 - q;
-            -10.0 * t * t * t
-        } else {
-            0.0
-        }
+    fn dk_over_q<R: Real>(q: R) -> R {
+        let t = R::splat(2.0) - q;
+        q.select_lt(2.0, R::splat(-10.0) * t * t * t, R::splat(0.0))
     }
 }
 

@@ -8,20 +8,21 @@ pub mod pressure;
 pub mod shifting;
 pub mod viscosity;
 
-use crate::vector::Vector;
+use crate::lanes::PairVector;
 
 /// What every pair term needs about a pair (a, b): r_ab, |r_ab|, v̂_ab, the symmetrised kernel
-/// gradient ∇_a W_ab = ½[∇W(h_a) + ∇W(h_b)] and h̄ = (h_a + h_b)/2.
+/// gradient ∇_a W_ab = ½[∇W(h_a) + ∇W(h_b)] and h̄ = (h_a + h_b)/2. For one pair (`V` a spatial
+/// vector) or two side by side (`V` = [`crate::lanes::Lanes`]).
 #[derive(Copy, Clone, Debug)]
-pub struct Pair<V: Vector> {
+pub struct Pair<V: PairVector> {
     /// r_ab = r_a − r_b.
     pub dr: V,
     /// |r_ab|.
-    pub r: f64,
+    pub r: V::R,
     /// v̂_ab = v̂_a − v̂_b.
     pub dv: V,
     /// ∇_a W_ab (symmetrised in h).
     pub grad_w: V,
     /// h̄ = (h_a + h_b)/2.
-    pub hbar: f64,
+    pub hbar: V::R,
 }

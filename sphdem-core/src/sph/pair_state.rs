@@ -7,7 +7,12 @@
 //!
 //! A particle that takes no part in the SPH sums (not `sph` or `sphBoundary`) is put at infinity,
 //! so the neighbour test |r_ab| < support·h never accepts it and the sums need no kind check.
+//!
+//! The same structs hold two neighbours side by side ([`Lanes`]) for the sums that run two pairs
+//! per instruction; a neighbour list of odd length is completed by a weightless copy of the
+//! particle itself, whose every contribution is exactly zero.
 
+use crate::lanes::{F64x2, Lanes, PairVector};
 use crate::neighbours::Located;
 use crate::particle::{if_sph_or_sph_boundary, Particle};
 use crate::vector::Vector;
@@ -25,19 +30,19 @@ fn sum_position<V: Vector>(p: &Particle<V>) -> V {
 /// A neighbour as the midpoint force sum sees it (64 bytes in 2D).
 #[derive(Copy, Clone, Debug, Default)]
 #[repr(C)]
-pub struct ForceState<V: Vector> {
+pub struct ForceState<V: PairVector> {
     /// Position (infinity if the particle is not in the SPH sums).
     pub r: V,
     /// Advection velocity v̂.
     pub vhat: V,
     /// Smoothing length h.
-    pub h: f64,
+    pub h: V::R,
     /// Mass m.
-    pub mass: f64,
+    pub mass: V::R,
     /// Density ρ.
-    pub dens: f64,
+    pub dens: V::R,
     /// P/ρ².
-    pub pdr2: f64,
+    pub pdr2: V::R,
 }
 
 impl<V: Vector> ForceState<V> {
@@ -53,12 +58,33 @@ impl<V: Vector> ForceState<V> {
             pdr2: p.press / (p.dens * p.dens),
         }
     }
+
+    /// This state with no mass: as a neighbour it adds exactly zero to every sum.
+    #[inline(always)]
+    pub fn weightless(&self) -> Self {
+        ForceState { mass: 0.0, ..*self }
+    }
+}
+
+impl<V: Vector> ForceState<Lanes<V>> {
+    /// The states of `a` and `b` side by side (position left out: the sums use r_ab).
+    #[inline(always)]
+    pub fn lanes(a: &ForceState<V>, b: &ForceState<V>) -> Self {
+        ForceState {
+            r: Lanes::default(),
+            vhat: Lanes::new(a.vhat, b.vhat),
+            h: F64x2::new(a.h, b.h),
+            mass: F64x2::new(a.mass, b.mass),
+            dens: F64x2::new(a.dens, b.dens),
+            pdr2: F64x2::new(a.pdr2, b.pdr2),
+        }
+    }
 }
 
 /// A neighbour as the end-of-step sum (continuity, shifting gradients) sees it (80 bytes in 2D).
 #[derive(Copy, Clone, Debug, Default)]
 #[repr(C)]
-pub struct EndState<V: Vector> {
+pub struct EndState<V: PairVector> {
     /// Position (infinity if the particle is not in the SPH sums).
     pub r: V,
     /// Advection velocity v̂.
@@ -66,13 +92,13 @@ pub struct EndState<V: Vector> {
     /// Velocity v.
     pub v: V,
     /// Smoothing length h.
-    pub h: f64,
+    pub h: V::R,
     /// Mass m.
-    pub mass: f64,
+    pub mass: V::R,
     /// Volume m/ρ.
-    pub vol: f64,
+    pub vol: V::R,
     /// Density ρ.
-    pub dens: f64,
+    pub dens: V::R,
 }
 
 impl<V: Vector> EndState<V> {
@@ -87,6 +113,32 @@ impl<V: Vector> EndState<V> {
             mass: p.mass,
             vol: p.mass / p.dens,
             dens: p.dens,
+        }
+    }
+
+    /// This state with no mass and no volume: as a neighbour it adds exactly zero to every sum.
+    #[inline(always)]
+    pub fn weightless(&self) -> Self {
+        EndState {
+            mass: 0.0,
+            vol: 0.0,
+            ..*self
+        }
+    }
+}
+
+impl<V: Vector> EndState<Lanes<V>> {
+    /// The states of `a` and `b` side by side (position left out: the sums use r_ab).
+    #[inline(always)]
+    pub fn lanes(a: &EndState<V>, b: &EndState<V>) -> Self {
+        EndState {
+            r: Lanes::default(),
+            vhat: Lanes::new(a.vhat, b.vhat),
+            v: Lanes::new(a.v, b.v),
+            h: F64x2::new(a.h, b.h),
+            mass: F64x2::new(a.mass, b.mass),
+            vol: F64x2::new(a.vol, b.vol),
+            dens: F64x2::new(a.dens, b.dens),
         }
     }
 }

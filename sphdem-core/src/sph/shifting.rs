@@ -13,11 +13,13 @@
 //! re-samples the fields instead of moving fluid.
 
 use super::Pair;
+use crate::lanes::{Lanes, PairVector};
 use crate::vector::Vector;
 
-/// The sums one particle needs: ∇C, ∇ρ and the gradient of each velocity component.
+/// The sums one particle needs: ∇C, ∇ρ and the gradient of each velocity component (summed
+/// over one pair at a time, or over two lanes).
 #[derive(Copy, Clone, Debug, Default)]
-pub struct ShiftSums<V: Vector> {
+pub struct ShiftSums<V: PairVector> {
     /// ∇C_a = Σ_b V_b ∇W_ab.
     pub grad_c: V,
     /// ∇ρ_a.
@@ -26,20 +28,34 @@ pub struct ShiftSums<V: Vector> {
     pub grad_v: [V; 3],
 }
 
-impl<V: Vector> ShiftSums<V> {
-    /// Add the contribution of neighbour b (volume `vol_b`, velocity `v_b`, density `dens_b`)
-    /// to particle a (velocity `v_a`, density `dens_a`).
+impl<V: PairVector> ShiftSums<V> {
+    /// Add the contribution of neighbour b (volume `vol_b`) to particle a, with
+    /// v_ab = v_a − v_b and ρ_ab = ρ_a − ρ_b.
     #[inline(always)]
-    pub fn add(&mut self, pair: &Pair<V>, vol_b: f64, v_ab: V, dens_ab: f64) {
+    pub fn add(&mut self, pair: &Pair<V>, vol_b: V::R, v_ab: V, dens_ab: V::R) {
         let g = pair.grad_w * vol_b;
         self.grad_c += g;
         // φ_b − φ_a = −(φ_a − φ_b)
         self.grad_dens -= g * dens_ab;
         for d in 0..V::NDIM {
-            self.grad_v[d] -= g * v_ab.get(d);
+            self.grad_v[d] -= g * v_ab.component(d);
         }
     }
+}
 
+impl<V: Vector> ShiftSums<Lanes<V>> {
+    /// The sums of the two lanes added.
+    #[inline(always)]
+    pub fn sum(&self) -> ShiftSums<V> {
+        ShiftSums {
+            grad_c: self.grad_c.sum(),
+            grad_dens: self.grad_dens.sum(),
+            grad_v: self.grad_v.map(|g| g.sum()),
+        }
+    }
+}
+
+impl<V: Vector> ShiftSums<V> {
     /// The shift δr = −D h² ∇C, limited to `max_len`.
     #[inline(always)]
     pub fn displacement(&self, coeff: f64, h: f64, max_len: f64) -> V {

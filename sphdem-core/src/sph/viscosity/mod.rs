@@ -8,6 +8,7 @@ pub use morris::Morris;
 
 use super::Pair;
 use crate::kernel::{radial_moment, Normalised};
+use crate::lanes::PairVector;
 use crate::vector::Vector;
 
 /// The constants shared by the viscosity models of one simulation.
@@ -41,6 +42,13 @@ pub trait Viscosity<V: Vector>: Send + Sync + 'static {
     const NAME: &'static str;
     /// The viscous timestep limit is dt ≤ DIFFUSION_FACTOR·h̄²/ν.
     const DIFFUSION_FACTOR: f64;
-    /// (acceleration on a due to b, signal velocity v_sig for the CFL limit 0.6·h̄/v_sig).
-    fn accel(pair: &Pair<V>, rho_a: f64, rho_b: f64, m_b: f64, k: &ViscConsts) -> (V, f64);
+    /// (acceleration on a due to b, signal velocity v_sig for the CFL limit 0.6·h̄/v_sig), for
+    /// one pair or two side by side.
+    fn accel<W: PairVector>(
+        pair: &Pair<W>,
+        rho_a: W::R,
+        rho_b: W::R,
+        m_b: W::R,
+        k: &ViscConsts,
+    ) -> (W, W::R);
 }

@@ -1,6 +1,7 @@
 //! Monaghan's viscosity (Monaghan 1997, 2005 eq. 4.7), seed option `VISC_MONAGHAN`.
 
 use super::{ViscConsts, Viscosity};
+use crate::lanes::{PairVector, Real};
 use crate::sph::Pair;
 use crate::vector::Vector;
 
@@ -23,14 +24,20 @@ impl<V: Vector> Viscosity<V> for Monaghan {
     const NAME: &'static str = "Monaghan";
     const DIFFUSION_FACTOR: f64 = 0.06;
     #[inline(always)]
-    fn accel(pair: &Pair<V>, rho_a: f64, rho_b: f64, m_b: f64, k: &ViscConsts) -> (V, f64) {
+    fn accel<W: PairVector>(
+        pair: &Pair<W>,
+        rho_a: W::R,
+        rho_b: W::R,
+        m_b: W::R,
+        k: &ViscConsts,
+    ) -> (W, W::R) {
         // α v_sig w/(ρ_a + ρ_b) with α = K_M ν/(c h̄), v_sig = 2c, w = v̂_ab·r_ab/r: one division;
         // 2 K_M ν is the same for every pair (computed once per loop)
         let vr = pair.dv.dot(pair.dr);
         let s = pair.hbar * (rho_a + rho_b);
-        let inv = 1.0 / (s * pair.r);
-        let coeff = (2.0 * k.monaghan_k * k.nu) * m_b * vr * inv;
+        let inv = W::R::splat(1.0) / (s * pair.r);
+        let coeff = W::R::splat(2.0 * k.monaghan_k * k.nu) * m_b * vr * inv;
         let w_abs = (vr * inv * s).abs();
-        (pair.grad_w * coeff, 2.0 * k.c + 2.0 * w_abs)
+        (pair.grad_w * coeff, W::R::splat(2.0 * k.c) + w_abs * 2.0)
     }
 }

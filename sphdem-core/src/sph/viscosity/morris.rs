@@ -1,6 +1,7 @@
 //! Morris' viscosity (Morris, Fox & Zhu 1997, eq. 8), seed option `VISC_MORRIS`.
 
 use super::{ViscConsts, Viscosity};
+use crate::lanes::{PairVector, Real};
 use crate::sph::Pair;
 use crate::vector::Vector;
 
@@ -12,9 +13,15 @@ impl<V: Vector> Viscosity<V> for Morris {
     const NAME: &'static str = "Morris";
     const DIFFUSION_FACTOR: f64 = 0.125;
     #[inline(always)]
-    fn accel(pair: &Pair<V>, rho_a: f64, rho_b: f64, m_b: f64, k: &ViscConsts) -> (V, f64) {
+    fn accel<W: PairVector>(
+        pair: &Pair<W>,
+        rho_a: W::R,
+        rho_b: W::R,
+        m_b: W::R,
+        k: &ViscConsts,
+    ) -> (W, W::R) {
         let coeff = m_b * k.nu * (rho_a + rho_b) * pair.dr.dot(pair.grad_w)
-            / (rho_a * rho_b * (pair.r * pair.r + 0.01 * pair.hbar * pair.hbar));
-        (pair.dv * coeff, 2.0 * k.c)
+            / (rho_a * rho_b * (pair.r * pair.r + W::R::splat(0.01) * pair.hbar * pair.hbar));
+        (pair.dv * coeff, W::R::splat(2.0 * k.c))
     }
 }

@@ -1,0 +1,606 @@
+//! Two neighbours per instruction: the pair terms are written once over a scalar type
+//! [`Real`] and a vector type [`PairVector`], and run either on one pair (f64 and the spatial
+//! [`Vector`]) or on two pairs at once ([`F64x2`] and [`Lanes`], the same quantity for two
+//! neighbours side by side). An [`F64x2`] is two f64 that the compiler keeps in one 128-bit
+//! register (SSE2 on x86-64, NEON on AArch64, both always present), so each arithmetic operation
+//! of a pair term serves two neighbours.
+//!
+//! A pair sum over lanes adds the even-numbered neighbours of each block in lane 0 and the odd
+//! ones in lane 1, and adds the two lanes at the end. That order depends on the neighbour lists
+//! only, so the sums are the same on any number of threads and ranks.
+
+use crate::vector::Vector;
+use std::fmt::Debug;
+use std::marker::PhantomData;
+use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
+
+/// A real number, or several processed by the same instructions (lane by lane).
+pub trait Real:
+    Copy
+    + Debug
+    + Default
+    + Send
+    + Sync
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + Mul<f64, Output = Self>
+    + AddAssign
+    + SubAssign
+    + 'static
+{
+    /// The value `x` in every lane.
+    fn splat(x: f64) -> Self;
+    /// √x.
+    fn sqrt(self) -> Self;
+    /// |x|.
+    fn abs(self) -> Self;
+    /// `f` applied to every lane (for sin, cos, powi, ...).
+    fn map(self, f: impl Fn(f64) -> f64) -> Self;
+    /// `then` where x ≤ `limit`, `otherwise` elsewhere (both are evaluated).
+    fn select_le(self, limit: f64, then: Self, otherwise: Self) -> Self;
+    /// `then` where x < `limit`, `otherwise` elsewhere (both are evaluated).
+    fn select_lt(self, limit: f64, then: Self, otherwise: Self) -> Self;
+    /// The larger of x and y, by a plain comparison (y where x is NaN).
+    fn larger(self, y: Self) -> Self;
+    /// The smaller of x and y, by a plain comparison (y where x is NaN).
+    fn smaller(self, y: Self) -> Self;
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn map(self, f: impl Fn(f64) -> f64) -> Self {
+        f(self)
+    }
+    #[inline(always)]
+    fn select_le(self, limit: f64, then: Self, otherwise: Self) -> Self {
+        if self <= limit {
+            then
+        } else {
+            otherwise
+        }
+    }
+    #[inline(always)]
+    fn select_lt(self, limit: f64, then: Self, otherwise: Self) -> Self {
+        if self < limit {
+            then
+        } else {
+            otherwise
+        }
+    }
+    #[inline(always)]
+    fn larger(self, y: Self) -> Self {
+        if self > y {
+            self
+        } else {
+            y
+        }
+    }
+    #[inline(always)]
+    fn smaller(self, y: Self) -> Self {
+        if self < y {
+            self
+        } else {
+            y
+        }
+    }
+}
+
+/// Two f64 lanes in one SIMD register: SSE2 on x86-64 (part of the architecture's baseline), two
+/// array lanes that the compiler vectorises elsewhere.
+#[derive(Copy, Clone, Debug)]
+pub struct F64x2(simd::Pair);
+
+impl Default for F64x2 {
+    #[inline(always)]
+    fn default() -> Self {
+        F64x2::splat(0.0)
+    }
+}
+
+impl PartialEq for F64x2 {
+    fn eq(&self, o: &Self) -> bool {
+        self.lanes() == o.lanes()
+    }
+}
+
+impl F64x2 {
+    /// The lanes (a, b).
+    #[inline(always)]
+    pub fn new(a: f64, b: f64) -> Self {
+        F64x2(simd::new(a, b))
+    }
+    /// Both lanes.
+    #[inline(always)]
+    pub fn lanes(self) -> [f64; 2] {
+        simd::lanes(self.0)
+    }
+    /// Lane 0 + lane 1.
+    #[inline(always)]
+    pub fn sum(self) -> f64 {
+        let [a, b] = self.lanes();
+        a + b
+    }
+    /// The larger lane (plain comparison).
+    #[inline(always)]
+    pub fn largest(self) -> f64 {
+        let [a, b] = self.lanes();
+        a.larger(b)
+    }
+    /// The smaller lane (plain comparison).
+    #[inline(always)]
+    pub fn smallest(self) -> f64 {
+        let [a, b] = self.lanes();
+        a.smaller(b)
+    }
+}
+
+macro_rules! lane_op {
+    ($trait:ident, $method:ident) => {
+        impl $trait for F64x2 {
+            type Output = Self;
+            #[inline(always)]
+            fn $method(self, o: Self) -> Self {
+                F64x2(simd::$method(self.0, o.0))
+            }
+        }
+    };
+}
+lane_op!(Add, add);
+lane_op!(Sub, sub);
+lane_op!(Mul, mul);
+lane_op!(Div, div);
+
+impl Mul<f64> for F64x2 {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, s: f64) -> Self {
+        self * F64x2::splat(s)
+    }
+}
+impl Neg for F64x2 {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        F64x2(simd::neg(self.0))
+    }
+}
+impl AddAssign for F64x2 {
+    #[inline(always)]
+    fn add_assign(&mut self, o: Self) {
+        *self = *self + o;
+    }
+}
+impl SubAssign for F64x2 {
+    #[inline(always)]
+    fn sub_assign(&mut self, o: Self) {
+        *self = *self - o;
+    }
+}
+
+impl Real for F64x2 {
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        F64x2::new(x, x)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F64x2(simd::sqrt(self.0))
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F64x2(simd::abs(self.0))
+    }
+    #[inline(always)]
+    fn map(self, f: impl Fn(f64) -> f64) -> Self {
+        let [a, b] = self.lanes();
+        F64x2::new(f(a), f(b))
+    }
+    #[inline(always)]
+    fn select_le(self, limit: f64, then: Self, otherwise: Self) -> Self {
+        let mask = simd::le(self.0, simd::new(limit, limit));
+        F64x2(simd::select(mask, then.0, otherwise.0))
+    }
+    #[inline(always)]
+    fn select_lt(self, limit: f64, then: Self, otherwise: Self) -> Self {
+        let mask = simd::lt(self.0, simd::new(limit, limit));
+        F64x2(simd::select(mask, then.0, otherwise.0))
+    }
+    #[inline(always)]
+    fn larger(self, y: Self) -> Self {
+        F64x2(simd::larger(self.0, y.0))
+    }
+    #[inline(always)]
+    fn smaller(self, y: Self) -> Self {
+        F64x2(simd::smaller(self.0, y.0))
+    }
+}
+
+/// The lane operations on x86-64: SSE2 intrinsics.
+#[cfg(target_arch = "x86_64")]
+use sse2 as simd;
+#[cfg(not(target_arch = "x86_64"))]
+use portable as simd;
+
+#[cfg(target_arch = "x86_64")]
+mod sse2 {
+    use std::arch::x86_64::*;
+    pub type Pair = __m128d;
+    #[inline(always)]
+    pub fn new(a: f64, b: f64) -> Pair {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { _mm_set_pd(b, a) }
+    }
+    #[inline(always)]
+    pub fn lanes(x: Pair) -> [f64; 2] {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { [_mm_cvtsd_f64(x), _mm_cvtsd_f64(_mm_unpackhi_pd(x, x))] }
+    }
+    #[inline(always)]
+    pub fn add(x: Pair, y: Pair) -> Pair {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { _mm_add_pd(x, y) }
+    }
+    #[inline(always)]
+    pub fn sub(x: Pair, y: Pair) -> Pair {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { _mm_sub_pd(x, y) }
+    }
+    #[inline(always)]
+    pub fn mul(x: Pair, y: Pair) -> Pair {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { _mm_mul_pd(x, y) }
+    }
+    #[inline(always)]
+    pub fn div(x: Pair, y: Pair) -> Pair {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { _mm_div_pd(x, y) }
+    }
+    #[inline(always)]
+    pub fn neg(x: Pair) -> Pair {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { _mm_xor_pd(x, _mm_set1_pd(-0.0)) }
+    }
+    #[inline(always)]
+    pub fn sqrt(x: Pair) -> Pair {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { _mm_sqrt_pd(x) }
+    }
+    #[inline(always)]
+    pub fn abs(x: Pair) -> Pair {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { _mm_andnot_pd(_mm_set1_pd(-0.0), x) }
+    }
+    /// All ones in the lanes where x < y.
+    #[inline(always)]
+    pub fn lt(x: Pair, y: Pair) -> Pair {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { _mm_cmplt_pd(x, y) }
+    }
+    /// All ones in the lanes where x ≤ y.
+    #[inline(always)]
+    pub fn le(x: Pair, y: Pair) -> Pair {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { _mm_cmple_pd(x, y) }
+    }
+    /// `then` in the lanes of `mask`, `otherwise` in the others.
+    #[inline(always)]
+    pub fn select(mask: Pair, then: Pair, otherwise: Pair) -> Pair {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { _mm_or_pd(_mm_and_pd(mask, then), _mm_andnot_pd(mask, otherwise)) }
+    }
+    /// x where x > y, else y (MAXPD: y where either is NaN).
+    #[inline(always)]
+    pub fn larger(x: Pair, y: Pair) -> Pair {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { _mm_max_pd(x, y) }
+    }
+    /// x where x < y, else y (MINPD: y where either is NaN).
+    #[inline(always)]
+    pub fn smaller(x: Pair, y: Pair) -> Pair {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        unsafe { _mm_min_pd(x, y) }
+    }
+}
+
+/// The lane operations elsewhere: two array lanes, which the compiler vectorises where it can.
+#[cfg(any(test, not(target_arch = "x86_64")))]
+mod portable {
+    use crate::lanes::Real;
+    pub type Pair = [f64; 2];
+    #[inline(always)]
+    fn zip(x: Pair, y: Pair, f: impl Fn(f64, f64) -> f64) -> Pair {
+        [f(x[0], y[0]), f(x[1], y[1])]
+    }
+    #[inline(always)]
+    pub fn new(a: f64, b: f64) -> Pair {
+        [a, b]
+    }
+    #[inline(always)]
+    pub fn lanes(x: Pair) -> [f64; 2] {
+        x
+    }
+    #[inline(always)]
+    pub fn add(x: Pair, y: Pair) -> Pair {
+        zip(x, y, |a, b| a + b)
+    }
+    #[inline(always)]
+    pub fn sub(x: Pair, y: Pair) -> Pair {
+        zip(x, y, |a, b| a - b)
+    }
+    #[inline(always)]
+    pub fn mul(x: Pair, y: Pair) -> Pair {
+        zip(x, y, |a, b| a * b)
+    }
+    #[inline(always)]
+    pub fn div(x: Pair, y: Pair) -> Pair {
+        zip(x, y, |a, b| a / b)
+    }
+    #[inline(always)]
+    pub fn neg(x: Pair) -> Pair {
+        [-x[0], -x[1]]
+    }
+    #[inline(always)]
+    pub fn sqrt(x: Pair) -> Pair {
+        [x[0].sqrt(), x[1].sqrt()]
+    }
+    #[inline(always)]
+    pub fn abs(x: Pair) -> Pair {
+        [x[0].abs(), x[1].abs()]
+    }
+    /// 1 in the lanes where x < y (as a mask for `select`).
+    #[inline(always)]
+    pub fn lt(x: Pair, y: Pair) -> Pair {
+        zip(x, y, |a, b| f64::from(u8::from(a < b)))
+    }
+    /// 1 in the lanes where x ≤ y.
+    #[inline(always)]
+    pub fn le(x: Pair, y: Pair) -> Pair {
+        zip(x, y, |a, b| f64::from(u8::from(a <= b)))
+    }
+    /// `then` in the lanes of `mask`, `otherwise` in the others.
+    #[inline(always)]
+    pub fn select(mask: Pair, then: Pair, otherwise: Pair) -> Pair {
+        let pick = |k: usize| if mask[k] != 0.0 { then[k] } else { otherwise[k] };
+        [pick(0), pick(1)]
+    }
+    /// x where x > y, else y.
+    #[inline(always)]
+    pub fn larger(x: Pair, y: Pair) -> Pair {
+        zip(x, y, f64::larger)
+    }
+    /// x where x < y, else y.
+    #[inline(always)]
+    pub fn smaller(x: Pair, y: Pair) -> Pair {
+        zip(x, y, f64::smaller)
+    }
+}
+
+/// What the pair terms need of a vector whose components are [`Real`]: a spatial [`Vector`]
+/// (components f64) or [`Lanes`] (components [`F64x2`]).
+pub trait PairVector:
+    Copy
+    + Debug
+    + Default
+    + Send
+    + Sync
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Neg<Output = Self>
+    + Mul<<Self as PairVector>::R, Output = Self>
+    + AddAssign
+    + SubAssign
+    + 'static
+{
+    /// The component type.
+    type R: Real;
+    /// Number of spatial dimensions.
+    const NDIM: usize;
+    /// Scalar product a·b.
+    fn dot(self, other: Self) -> Self::R;
+    /// Component `d` (0-based).
+    fn component(self, d: usize) -> Self::R;
+}
+
+impl<V: Vector> PairVector for V {
+    type R = f64;
+    const NDIM: usize = V::NDIM;
+    #[inline(always)]
+    fn dot(self, other: Self) -> f64 {
+        Vector::dot(self, other)
+    }
+    #[inline(always)]
+    fn component(self, d: usize) -> f64 {
+        self.get(d)
+    }
+}
+
+/// Two spatial vectors side by side: component d of both in one [`F64x2`].
+#[derive(Copy, Clone, Debug, Default)]
+pub struct Lanes<V: Vector> {
+    c: [F64x2; 3],
+    _dim: PhantomData<V>,
+}
+
+impl<V: Vector> Lanes<V> {
+    #[inline(always)]
+    fn from_fn(f: impl Fn(usize) -> F64x2) -> Self {
+        let mut c = [F64x2::default(); 3];
+        for (d, cd) in c.iter_mut().enumerate().take(V::NDIM) {
+            *cd = f(d);
+        }
+        Lanes {
+            c,
+            _dim: PhantomData,
+        }
+    }
+    /// The lanes (a, b).
+    #[inline(always)]
+    pub fn new(a: V, b: V) -> Self {
+        Self::from_fn(|d| F64x2::new(a.get(d), b.get(d)))
+    }
+    /// `a` in both lanes.
+    #[inline(always)]
+    pub fn splat(a: V) -> Self {
+        Self::new(a, a)
+    }
+    /// Lane 0 + lane 1.
+    #[inline(always)]
+    pub fn sum(self) -> V {
+        let mut v = V::ZERO;
+        for d in 0..V::NDIM {
+            v.set(d, self.c[d].sum());
+        }
+        v
+    }
+    #[inline(always)]
+    fn zip(self, o: Self, f: impl Fn(F64x2, F64x2) -> F64x2) -> Self {
+        Self::from_fn(|d| f(self.c[d], o.c[d]))
+    }
+}
+
+impl<V: Vector> Add for Lanes<V> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        self.zip(o, |x, y| x + y)
+    }
+}
+impl<V: Vector> Sub for Lanes<V> {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        self.zip(o, |x, y| x - y)
+    }
+}
+impl<V: Vector> Neg for Lanes<V> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        Self::from_fn(|d| -self.c[d])
+    }
+}
+impl<V: Vector> Mul<F64x2> for Lanes<V> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, s: F64x2) -> Self {
+        Self::from_fn(|d| self.c[d] * s)
+    }
+}
+impl<V: Vector> AddAssign for Lanes<V> {
+    #[inline(always)]
+    fn add_assign(&mut self, o: Self) {
+        *self = *self + o;
+    }
+}
+impl<V: Vector> SubAssign for Lanes<V> {
+    #[inline(always)]
+    fn sub_assign(&mut self, o: Self) {
+        *self = *self - o;
+    }
+}
+
+impl<V: Vector> PairVector for Lanes<V> {
+    type R = F64x2;
+    const NDIM: usize = V::NDIM;
+    #[inline(always)]
+    fn dot(self, o: Self) -> F64x2 {
+        let mut s = self.c[0] * o.c[0];
+        for d in 1..V::NDIM {
+            s += self.c[d] * o.c[d];
+        }
+        s
+    }
+    #[inline(always)]
+    fn component(self, d: usize) -> F64x2 {
+        self.c[d]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Values with the cases the sums meet: signs, zero, equal pairs, infinity and NaN.
+    const X: [f64; 8] = [1.5, -2.25, 0.0, 3.0, f64::INFINITY, f64::NAN, 1e-300, 7.0];
+
+    /// `lane` on two lanes gives, lane by lane, the bits `alone` gives on each value (any NaN for
+    /// a NaN: its sign and payload are not specified).
+    fn agrees(lane: impl Fn(F64x2, F64x2) -> F64x2, alone: impl Fn(f64, f64) -> f64) {
+        for &x0 in &X {
+            for &y0 in &X {
+                let (x, y) = (F64x2::new(x0, -y0), F64x2::new(y0, x0));
+                let got = lane(x, y).lanes();
+                let want = [alone(x0, y0), alone(-y0, x0)];
+                for k in 0..2 {
+                    let same = got[k].to_bits() == want[k].to_bits();
+                    assert!(same || got[k].is_nan() && want[k].is_nan(), "{x0}, {y0}, lane {k}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn every_lane_operation_is_the_scalar_one_lane_by_lane() {
+        agrees(|x, y| x + y, |x, y| x + y);
+        agrees(|x, y| x - y, |x, y| x - y);
+        agrees(|x, y| x * y, |x, y| x * y);
+        agrees(|x, y| x / y, |x, y| x / y);
+        agrees(|x, _| -x, |x, _| -x);
+        agrees(|x, _| x.sqrt(), |x, _| x.sqrt());
+        agrees(|x, _| x.abs(), |x, _| x.abs());
+        agrees(|x, y| x.larger(y), |x, y| x.larger(y));
+        agrees(|x, y| x.smaller(y), |x, y| x.smaller(y));
+        agrees(|x, y| x.select_le(1.5, x, y), |x, y| x.select_le(1.5, x, y));
+        agrees(|x, y| x.select_lt(1.5, x, y), |x, y| x.select_lt(1.5, x, y));
+        agrees(|x, _| x.map(f64::cos), |x, _| x.cos());
+    }
+
+    #[test]
+    fn the_portable_lanes_are_the_scalar_operations_too() {
+        use super::portable as p;
+        let two = |x: F64x2| p::new(x.lanes()[0], x.lanes()[1]);
+        let back = |x: p::Pair| F64x2::new(p::lanes(x)[0], p::lanes(x)[1]);
+        agrees(|x, y| back(p::add(two(x), two(y))), |x, y| x + y);
+        agrees(|x, y| back(p::sub(two(x), two(y))), |x, y| x - y);
+        agrees(|x, y| back(p::mul(two(x), two(y))), |x, y| x * y);
+        agrees(|x, y| back(p::div(two(x), two(y))), |x, y| x / y);
+        agrees(|x, _| back(p::neg(two(x))), |x, _| -x);
+        agrees(|x, _| back(p::sqrt(two(x))), |x, _| x.sqrt());
+        agrees(|x, _| back(p::abs(two(x))), |x, _| x.abs());
+        agrees(|x, y| back(p::larger(two(x), two(y))), |x, y| x.larger(y));
+        agrees(|x, y| back(p::smaller(two(x), two(y))), |x, y| x.smaller(y));
+        let limit = p::new(1.5, 1.5);
+        let le = |x, y| back(p::select(p::le(two(x), limit), two(x), two(y)));
+        agrees(le, |x, y| x.select_le(1.5, x, y));
+        let lt = |x, y| back(p::select(p::lt(two(x), limit), two(x), two(y)));
+        agrees(lt, |x, y| x.select_lt(1.5, x, y));
+    }
+
+    #[test]
+    fn lane_vectors_add_their_lanes_and_dot_per_lane() {
+        use glam::DVec2;
+        let (a, b) = (DVec2::new(1.0, 2.0), DVec2::new(-3.0, 0.5));
+        let v = Lanes::new(a, b);
+        assert_eq!(v.sum(), a + b);
+        assert_eq!(v.dot(Lanes::splat(b)).lanes(), [a.dot(b), b.dot(b)]);
+        assert_eq!((v * F64x2::new(2.0, 3.0)).sum(), a * 2.0 + b * 3.0);
+        assert_eq!(F64x2::new(1.0, 3.0).largest(), 3.0);
+        assert_eq!(F64x2::new(f64::NAN, 1.0).largest(), 1.0);
+        assert_eq!(F64x2::new(4.0, -1.0).smallest(), -1.0);
+    }
+}
