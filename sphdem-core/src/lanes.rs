@@ -141,6 +141,11 @@ impl F64x2 {
         let [a, b] = self.lanes();
         a.larger(b)
     }
+    /// Whether each lane is below the same lane of `y`.
+    #[inline(always)]
+    pub fn lanes_below(self, y: Self) -> [bool; 2] {
+        simd::mask_lanes(simd::lt(self.0, y.0))
+    }
     /// The smaller lane (plain comparison).
     #[inline(always)]
     pub fn smallest(self) -> f64 {
@@ -230,11 +235,11 @@ impl Real for F64x2 {
     }
 }
 
+#[cfg(not(target_arch = "x86_64"))]
+use portable as simd;
 /// The lane operations on x86-64: SSE2 intrinsics.
 #[cfg(target_arch = "x86_64")]
 use sse2 as simd;
-#[cfg(not(target_arch = "x86_64"))]
-use portable as simd;
 
 #[cfg(target_arch = "x86_64")]
 mod sse2 {
@@ -302,6 +307,13 @@ mod sse2 {
     pub fn select(mask: Pair, then: Pair, otherwise: Pair) -> Pair {
         // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
         unsafe { _mm_or_pd(_mm_and_pd(mask, then), _mm_andnot_pd(mask, otherwise)) }
+    }
+    /// The lanes of `mask` that are set.
+    #[inline(always)]
+    pub fn mask_lanes(mask: Pair) -> [bool; 2] {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        let bits = unsafe { _mm_movemask_pd(mask) };
+        [bits & 1 != 0, bits & 2 != 0]
     }
     /// x where x > y, else y (MAXPD: y where either is NaN).
     #[inline(always)]
@@ -375,8 +387,19 @@ mod portable {
     /// `then` in the lanes of `mask`, `otherwise` in the others.
     #[inline(always)]
     pub fn select(mask: Pair, then: Pair, otherwise: Pair) -> Pair {
-        let pick = |k: usize| if mask[k] != 0.0 { then[k] } else { otherwise[k] };
+        let pick = |k: usize| {
+            if mask[k] != 0.0 {
+                then[k]
+            } else {
+                otherwise[k]
+            }
+        };
         [pick(0), pick(1)]
+    }
+    /// The lanes of `mask` that are set.
+    #[inline(always)]
+    pub fn mask_lanes(mask: Pair) -> [bool; 2] {
+        [mask[0] != 0.0, mask[1] != 0.0]
     }
     /// x where x > y, else y.
     #[inline(always)]
@@ -437,6 +460,11 @@ pub struct Lanes<V: Vector> {
 }
 
 impl<V: Vector> Lanes<V> {
+    /// The lanes with components `c` (those beyond NDIM ignored).
+    #[inline(always)]
+    pub fn from_components(c: [F64x2; 3]) -> Self {
+        Self::from_fn(|d| c[d])
+    }
     #[inline(always)]
     fn from_fn(f: impl Fn(usize) -> F64x2) -> Self {
         let mut c = [F64x2::default(); 3];
@@ -548,7 +576,10 @@ mod tests {
                 let want = [alone(x0, y0), alone(-y0, x0)];
                 for k in 0..2 {
                     let same = got[k].to_bits() == want[k].to_bits();
-                    assert!(same || got[k].is_nan() && want[k].is_nan(), "{x0}, {y0}, lane {k}");
+                    assert!(
+                        same || got[k].is_nan() && want[k].is_nan(),
+                        "{x0}, {y0}, lane {k}"
+                    );
                 }
             }
         }
@@ -589,6 +620,22 @@ mod tests {
         agrees(le, |x, y| x.select_le(1.5, x, y));
         let lt = |x, y| back(p::select(p::lt(two(x), limit), two(x), two(y)));
         agrees(lt, |x, y| x.select_lt(1.5, x, y));
+        for &x0 in &X {
+            for &y0 in &X {
+                let (x, y) = (F64x2::new(x0, y0), F64x2::new(y0, x0));
+                assert_eq!(p::mask_lanes(p::lt(two(x), two(y))), [x0 < y0, y0 < x0]);
+            }
+        }
+    }
+
+    #[test]
+    fn lanes_below_compares_lane_by_lane() {
+        for &x0 in &X {
+            for &y0 in &X {
+                let (x, y) = (F64x2::new(x0, y0), F64x2::new(y0, x0));
+                assert_eq!(x.lanes_below(y), [x0 < y0, y0 < x0], "{x0}, {y0}");
+            }
+        }
     }
 
     #[test]

@@ -9,8 +9,9 @@
 //! a skin, so the lists stay valid while no particle has moved more than half the skin and the
 //! pair loops visit only ~1.5× the true neighbours. The grid knows nothing of SPH.
 
-use crate::lanes::{F64x2, Lanes};
+use crate::lanes::{F64x2, Lanes, PairVector, Real};
 use crate::vector::Vector;
+use std::marker::PhantomData;
 
 /// What the grid stores for each particle: read sequentially in the pair loops.
 #[derive(Copy, Clone, Debug, Default)]
@@ -341,26 +342,37 @@ impl<'a, P: Located<V>, V: Vector> Iterator for Neighbours<'a, P, V> {
 pub const BLOCK: usize = 32;
 
 /// The neighbours found among up to [`BLOCK`] consecutive candidates of one particle, packed at
-/// the front in candidate order: the neighbour, r_ab and |r_ab|². An odd number of neighbours is
+/// the front in candidate order: the neighbour, r_ab (component by component, so that two
+/// neighbours' components load as one pair of lanes) and |r_ab|². An odd number of neighbours is
 /// followed by the pad that [`Neighbours::blocks`] was given, so they can be read in pairs.
 #[derive(Copy, Clone, Debug)]
 pub struct NeighbourBlock<'a, P, V: Vector> {
     p: [&'a P; BLOCK],
-    dr: [V; BLOCK],
+    dr: [[f64; BLOCK]; 3],
     r2: [f64; BLOCK],
     len: usize,
+    _dim: PhantomData<V>,
 }
 
 impl<'a, P, V: Vector> NeighbourBlock<'a, P, V> {
+    /// Slot `k` (< BLOCK) holds b with r_ab given by component (`dr`) and |r_ab|².
+    #[inline(always)]
+    fn set(&mut self, k: usize, b: &'a P, dr: [f64; 3], r2: f64) {
+        let k = k % BLOCK;
+        self.p[k] = b;
+        for (d, x) in dr.iter().enumerate().take(V::NDIM) {
+            self.dr[d][k] = *x;
+        }
+        self.r2[k] = r2;
+    }
+
     /// The neighbours of the block: (b, r_ab, |r_ab|²).
     #[inline(always)]
     pub fn iter(&self) -> impl Iterator<Item = (&'a P, V, f64)> + '_ {
-        let n = self.len;
-        self.p[..n]
-            .iter()
-            .zip(&self.dr[..n])
-            .zip(&self.r2[..n])
-            .map(|((p, dr), r2)| (*p, *dr, *r2))
+        (0..self.len).map(|k| {
+            let dr = V::from_slice(&self.dr.map(|x| x[k]));
+            (self.p[k], dr, self.r2[k])
+        })
     }
 
     /// The neighbours two at a time, side by side: ([b, b'], r_ab in lanes, |r_ab|² in lanes).
@@ -370,10 +382,11 @@ impl<'a, P, V: Vector> NeighbourBlock<'a, P, V> {
         (0..self.len.div_ceil(2)).map(|k| {
             // 2k + 1 ≤ len ≤ BLOCK, and len < BLOCK when odd: `% BLOCK` only drops bounds checks
             let (i, j) = ((2 * k) % BLOCK, (2 * k + 1) % BLOCK);
+            let two = |x: &[f64; BLOCK]| F64x2::new(x[i], x[j]);
             (
                 [self.p[i], self.p[j]],
-                Lanes::new(self.dr[i], self.dr[j]),
-                F64x2::new(self.r2[i], self.r2[j]),
+                Lanes::from_components(self.dr.each_ref().map(two)),
+                two(&self.r2),
             )
         })
     }
@@ -381,9 +394,10 @@ impl<'a, P, V: Vector> NeighbourBlock<'a, P, V> {
 
 impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     /// Call `f` with the neighbours of each run of [`BLOCK`] candidates, in candidate order (the
-    /// same neighbours, test and order as the iterator). Every candidate is written to the block
-    /// and the write position advances only for a neighbour, so the test is not a branch: the
-    /// pair sums run over the block without the mispredictions of a filtered loop.
+    /// same neighbours, test and order as the iterator). Candidates are tested two at a time
+    /// (two lanes); each is written to the block and the write position advances only for a
+    /// neighbour, so the test is not a branch: the pair sums run over the block without the
+    /// mispredictions of a filtered loop.
     ///
     /// With `EQUAL_H` the caller promises that every candidate that can pass the test has the
     /// smoothing length of this particle (see [`equal_smoothing_lengths`]), so the test is
@@ -400,53 +414,56 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     ) where
         'a: 'b,
     {
-        let pad_dr = V::from_slice(&[self.h, 0.0, 0.0]);
         let mut block = NeighbourBlock {
             p: [pad; BLOCK],
-            dr: [V::ZERO; BLOCK],
+            dr: [[0.0; BLOCK]; 3],
             r2: [0.0; BLOCK],
             len: 0,
+            _dim: PhantomData,
         };
-        let reach2_a = self.support2 * self.h * self.h;
-        // Every candidate is written to the next free slot and the slot is kept only for a
-        // neighbour. `len` ≤ candidates seen < BLOCK, so `% BLOCK` changes nothing but lets the
-        // compiler drop the bounds checks.
-        let put = |block: &mut NeighbourBlock<'b, P, V>, j: u32, len: &mut usize| {
+        let (ra, ha) = (Lanes::splat(self.r), F64x2::splat(self.h));
+        let (support2, reach2_a) = (
+            F64x2::splat(self.support2),
+            F64x2::splat(self.support2 * self.h * self.h),
+        );
+        // Candidates j[0], j[1] (lane k kept only where `keep[k]`) are written to the next free
+        // slots, and a slot is kept only for a neighbour. `len` ≤ candidates seen < BLOCK, so the
+        // `% BLOCK` of `set` changes nothing but lets the compiler drop the bounds checks.
+        let test = |block: &mut NeighbourBlock<'b, P, V>,
+                    j: [u32; 2],
+                    keep: [bool; 2],
+                    len: &mut usize| {
             // SAFETY: the candidates come from `VerletLists`, whose indices are all below
             // `points`, and `new` checked that `particles` holds that many.
-            let p = unsafe { self.particles.get_unchecked(j as usize) };
-            let dr = self.r - p.position();
-            let r2 = dr.norm2();
+            let b = j.map(|j| unsafe { self.particles.get_unchecked(j as usize) });
+            let dr = ra - Lanes::new(b[0].position(), b[1].position());
+            let r2 = dr.dot(dr);
             let reach2 = if EQUAL_H {
                 reach2_a
             } else {
-                let hb = p.smoothing_length();
-                let h = if hb > self.h { hb } else { self.h };
-                self.support2 * h * h
+                let hb = F64x2::new(b[0].smoothing_length(), b[1].smoothing_length());
+                let h = hb.larger(ha);
+                support2 * h * h
             };
-            let k = *len % BLOCK;
-            block.p[k] = p;
-            block.dr[k] = dr;
-            block.r2[k] = r2;
-            *len += usize::from(r2 < reach2);
+            let near = r2.lanes_below(reach2);
+            let (x, r2) = ([0, 1, 2].map(|d| dr.component(d).lanes()), r2.lanes());
+            for k in 0..2 {
+                block.set(*len, b[k], x.map(|x| x[k]), r2[k]);
+                *len += usize::from(near[k] && keep[k]);
+            }
         };
+        let pad_dr = [self.h, 0.0, 0.0];
         for run in self.candidates.as_slice().chunks(BLOCK) {
             let mut len = 0;
-            // two candidates per pass: half the loop overhead of the filter
             let mut pairs = run.chunks_exact(2);
             for two in pairs.by_ref() {
-                put(&mut block, two[0], &mut len);
-                put(&mut block, two[1], &mut len);
+                test(&mut block, [two[0], two[1]], [true, true], &mut len);
             }
             if let [j] = pairs.remainder() {
-                put(&mut block, *j, &mut len);
+                test(&mut block, [*j, *j], [true, false], &mut len);
             }
             if len % 2 == 1 {
-                // len < BLOCK when odd
-                let k = len % BLOCK;
-                block.p[k] = pad;
-                block.dr[k] = pad_dr;
-                block.r2[k] = pad_dr.norm2();
+                block.set(len, pad, pad_dr, self.h * self.h);
             }
             block.len = len;
             f(&block);
