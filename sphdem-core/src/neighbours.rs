@@ -220,7 +220,7 @@ impl VerletLists {
         radius: f64,
     ) {
         use rayon::prelude::*;
-        let r2max = radius * radius;
+        let r2max = F64x2::splat(radius * radius);
         self.start.clear();
         self.start.resize(n + 1, 0);
         self.pieces.resize_with(n.div_ceil(PIECE), Vec::new);
@@ -237,15 +237,30 @@ impl VerletLists {
                     let rows = grid.rows(r);
                     for &(a, b) in &rows.ranges[..rows.len] {
                         let cells = &grid.entries[a as usize..b as usize];
-                        // every entry is written, the end advances only for a candidate: no branch
-                        let mut end = piece.len();
-                        piece.resize(end + cells.len(), 0);
-                        for e in cells {
-                            piece[end] = e.index;
-                            let near = e.index as usize != i && (r - e.r).norm2() < r2max;
-                            end += usize::from(near);
+                        // every entry is written, the end advances only for a candidate: no
+                        // branch; entries are tested two at a time (two lanes), so an odd count
+                        // writes one slot past the last entry
+                        let base = piece.len();
+                        piece.resize(base + cells.len() + 1, 0);
+                        let out = &mut piece[base..];
+                        let mut kept = 0;
+                        let mut test = |e: [&Entry<V>; 2], keep: [bool; 2]| {
+                            let dr = Lanes::splat(r) - Lanes::new(e[0].r, e[1].r);
+                            let near = dr.dot(dr).lanes_below(r2max);
+                            for k in 0..2 {
+                                out[kept] = e[k].index;
+                                let other = e[k].index as usize != i;
+                                kept += usize::from(near[k] && other && keep[k]);
+                            }
+                        };
+                        let mut pairs = cells.chunks_exact(2);
+                        for two in pairs.by_ref() {
+                            test([&two[0], &two[1]], [true, true]);
                         }
-                        piece.truncate(end);
+                        if let [e] = pairs.remainder() {
+                            test([e, e], [true, false]);
+                        }
+                        piece.truncate(base + kept);
                     }
                     *count = (piece.len() - first) as u32;
                 }
