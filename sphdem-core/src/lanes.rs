@@ -247,84 +247,84 @@ mod sse2 {
     pub type Pair = __m128d;
     #[inline(always)]
     pub fn new(a: f64, b: f64) -> Pair {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_set_pd(b, a) }
     }
     #[inline(always)]
     pub fn lanes(x: Pair) -> [f64; 2] {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { [_mm_cvtsd_f64(x), _mm_cvtsd_f64(_mm_unpackhi_pd(x, x))] }
     }
     #[inline(always)]
     pub fn add(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_add_pd(x, y) }
     }
     #[inline(always)]
     pub fn sub(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_sub_pd(x, y) }
     }
     #[inline(always)]
     pub fn mul(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_mul_pd(x, y) }
     }
     #[inline(always)]
     pub fn div(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_div_pd(x, y) }
     }
     #[inline(always)]
     pub fn neg(x: Pair) -> Pair {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_xor_pd(x, _mm_set1_pd(-0.0)) }
     }
     #[inline(always)]
     pub fn sqrt(x: Pair) -> Pair {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_sqrt_pd(x) }
     }
     #[inline(always)]
     pub fn abs(x: Pair) -> Pair {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_andnot_pd(_mm_set1_pd(-0.0), x) }
     }
     /// All ones in the lanes where x < y.
     #[inline(always)]
     pub fn lt(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_cmplt_pd(x, y) }
     }
     /// All ones in the lanes where x ≤ y.
     #[inline(always)]
     pub fn le(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_cmple_pd(x, y) }
     }
     /// `then` in the lanes of `mask`, `otherwise` in the others.
     #[inline(always)]
     pub fn select(mask: Pair, then: Pair, otherwise: Pair) -> Pair {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_or_pd(_mm_and_pd(mask, then), _mm_andnot_pd(mask, otherwise)) }
     }
     /// The lanes of `mask` that are set.
     #[inline(always)]
     pub fn mask_lanes(mask: Pair) -> [bool; 2] {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         let bits = unsafe { _mm_movemask_pd(mask) };
         [bits & 1 != 0, bits & 2 != 0]
     }
     /// x where x > y, else y (MAXPD: y where either is NaN).
     #[inline(always)]
     pub fn larger(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_max_pd(x, y) }
     }
     /// x where x < y, else y (MINPD: y where either is NaN).
     #[inline(always)]
     pub fn smaller(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 is part of the x86-64 baseline, so it is always present
+        // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_min_pd(x, y) }
     }
 }
