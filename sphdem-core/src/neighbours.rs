@@ -210,7 +210,7 @@ const PIECE: usize = 512;
 impl VerletLists {
     /// Build the lists of the first `n` points from the filled `grid`: all entries within
     /// `radius` of point i (itself excluded), in the grid's order (cells row by row, then the
-    /// order within each cell). One parallel pass over pieces of [`PIECE`] particles, each into
+    /// order within each cell). One parallel pass over pieces of `PIECE` (512) particles, each into
     /// its own buffer (kept between builds), then the pieces are joined in order.
     pub fn build<V: Vector>(
         &mut self,
