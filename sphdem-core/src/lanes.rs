@@ -245,6 +245,32 @@ use sse2 as simd;
 mod sse2 {
     use std::arch::x86_64::*;
     pub type Pair = __m128d;
+
+    /// `pub fn name(x, y) -> Pair`: one SSE2 instruction on two pairs of lanes (`lt`, `le`: all
+    /// ones in the lanes where x < y, x ≤ y; `larger`, `smaller`: MAXPD and MINPD, x where x > y,
+    /// x < y, else y, so y where either is NaN).
+    macro_rules! binary {
+        ($($name:ident = $intrinsic:ident),*) => {$(
+            #[inline(always)]
+            pub fn $name(x: Pair, y: Pair) -> Pair {
+                // SAFETY: SSE2 (x86-64 baseline)
+                unsafe { $intrinsic(x, y) }
+            }
+        )*};
+    }
+    binary!(
+        add = _mm_add_pd,
+        sub = _mm_sub_pd,
+        mul = _mm_mul_pd,
+        div = _mm_div_pd
+    );
+    binary!(
+        lt = _mm_cmplt_pd,
+        le = _mm_cmple_pd,
+        larger = _mm_max_pd,
+        smaller = _mm_min_pd
+    );
+
     #[inline(always)]
     pub fn new(a: f64, b: f64) -> Pair {
         // SAFETY: SSE2 (x86-64 baseline)
@@ -254,26 +280,6 @@ mod sse2 {
     pub fn lanes(x: Pair) -> [f64; 2] {
         // SAFETY: SSE2 (x86-64 baseline)
         unsafe { [_mm_cvtsd_f64(x), _mm_cvtsd_f64(_mm_unpackhi_pd(x, x))] }
-    }
-    #[inline(always)]
-    pub fn add(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 (x86-64 baseline)
-        unsafe { _mm_add_pd(x, y) }
-    }
-    #[inline(always)]
-    pub fn sub(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 (x86-64 baseline)
-        unsafe { _mm_sub_pd(x, y) }
-    }
-    #[inline(always)]
-    pub fn mul(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 (x86-64 baseline)
-        unsafe { _mm_mul_pd(x, y) }
-    }
-    #[inline(always)]
-    pub fn div(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 (x86-64 baseline)
-        unsafe { _mm_div_pd(x, y) }
     }
     #[inline(always)]
     pub fn neg(x: Pair) -> Pair {
@@ -290,18 +296,6 @@ mod sse2 {
         // SAFETY: SSE2 (x86-64 baseline)
         unsafe { _mm_andnot_pd(_mm_set1_pd(-0.0), x) }
     }
-    /// All ones in the lanes where x < y.
-    #[inline(always)]
-    pub fn lt(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 (x86-64 baseline)
-        unsafe { _mm_cmplt_pd(x, y) }
-    }
-    /// All ones in the lanes where x ≤ y.
-    #[inline(always)]
-    pub fn le(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 (x86-64 baseline)
-        unsafe { _mm_cmple_pd(x, y) }
-    }
     /// `then` in the lanes of `mask`, `otherwise` in the others.
     #[inline(always)]
     pub fn select(mask: Pair, then: Pair, otherwise: Pair) -> Pair {
@@ -315,18 +309,6 @@ mod sse2 {
         let bits = unsafe { _mm_movemask_pd(mask) };
         [bits & 1 != 0, bits & 2 != 0]
     }
-    /// x where x > y, else y (MAXPD: y where either is NaN).
-    #[inline(always)]
-    pub fn larger(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 (x86-64 baseline)
-        unsafe { _mm_max_pd(x, y) }
-    }
-    /// x where x < y, else y (MINPD: y where either is NaN).
-    #[inline(always)]
-    pub fn smaller(x: Pair, y: Pair) -> Pair {
-        // SAFETY: SSE2 (x86-64 baseline)
-        unsafe { _mm_min_pd(x, y) }
-    }
 }
 
 /// The lane operations elsewhere: two array lanes, which the compiler vectorises where it can.
@@ -334,10 +316,30 @@ mod sse2 {
 mod portable {
     use crate::lanes::Real;
     pub type Pair = [f64; 2];
-    #[inline(always)]
-    fn zip(x: Pair, y: Pair, f: impl Fn(f64, f64) -> f64) -> Pair {
-        [f(x[0], y[0]), f(x[1], y[1])]
+
+    /// `pub fn name(x, y) -> Pair`: `f` lane by lane (`lt`, `le`: 1 in the lanes where x < y,
+    /// x ≤ y, as a mask for `select`).
+    macro_rules! binary {
+        ($($name:ident = $f:expr),*) => {$(
+            #[inline(always)]
+            pub fn $name(x: Pair, y: Pair) -> Pair {
+                let f = $f;
+                [f(x[0], y[0]), f(x[1], y[1])]
+            }
+        )*};
     }
+    binary!(
+        add = |a, b| a + b,
+        sub = |a, b| a - b,
+        mul = |a, b| a * b,
+        div = |a, b| a / b
+    );
+    binary!(larger = f64::larger, smaller = f64::smaller);
+    binary!(
+        lt = |a: f64, b| f64::from(u8::from(a < b)),
+        le = |a: f64, b| f64::from(u8::from(a <= b))
+    );
+
     #[inline(always)]
     pub fn new(a: f64, b: f64) -> Pair {
         [a, b]
@@ -347,42 +349,16 @@ mod portable {
         x
     }
     #[inline(always)]
-    pub fn add(x: Pair, y: Pair) -> Pair {
-        zip(x, y, |a, b| a + b)
-    }
-    #[inline(always)]
-    pub fn sub(x: Pair, y: Pair) -> Pair {
-        zip(x, y, |a, b| a - b)
-    }
-    #[inline(always)]
-    pub fn mul(x: Pair, y: Pair) -> Pair {
-        zip(x, y, |a, b| a * b)
-    }
-    #[inline(always)]
-    pub fn div(x: Pair, y: Pair) -> Pair {
-        zip(x, y, |a, b| a / b)
-    }
-    #[inline(always)]
     pub fn neg(x: Pair) -> Pair {
-        [-x[0], -x[1]]
+        x.map(|a| -a)
     }
     #[inline(always)]
     pub fn sqrt(x: Pair) -> Pair {
-        [x[0].sqrt(), x[1].sqrt()]
+        x.map(f64::sqrt)
     }
     #[inline(always)]
     pub fn abs(x: Pair) -> Pair {
-        [x[0].abs(), x[1].abs()]
-    }
-    /// 1 in the lanes where x < y (as a mask for `select`).
-    #[inline(always)]
-    pub fn lt(x: Pair, y: Pair) -> Pair {
-        zip(x, y, |a, b| f64::from(u8::from(a < b)))
-    }
-    /// 1 in the lanes where x ≤ y.
-    #[inline(always)]
-    pub fn le(x: Pair, y: Pair) -> Pair {
-        zip(x, y, |a, b| f64::from(u8::from(a <= b)))
+        x.map(f64::abs)
     }
     /// `then` in the lanes of `mask`, `otherwise` in the others.
     #[inline(always)]
@@ -399,17 +375,7 @@ mod portable {
     /// The lanes of `mask` that are set.
     #[inline(always)]
     pub fn mask_lanes(mask: Pair) -> [bool; 2] {
-        [mask[0] != 0.0, mask[1] != 0.0]
-    }
-    /// x where x > y, else y.
-    #[inline(always)]
-    pub fn larger(x: Pair, y: Pair) -> Pair {
-        zip(x, y, f64::larger)
-    }
-    /// x where x < y, else y.
-    #[inline(always)]
-    pub fn smaller(x: Pair, y: Pair) -> Pair {
-        zip(x, y, f64::smaller)
+        mask.map(|m| m != 0.0)
     }
 }
 
