@@ -385,7 +385,7 @@ impl<'a, P, V: Vector> NeighbourBlock<'a, P, V> {
     #[inline(always)]
     pub fn iter(&self) -> impl Iterator<Item = (&'a P, V, f64)> + '_ {
         (0..self.len).map(|k| {
-            let dr = V::from_slice(&self.dr.map(|x| x[k]));
+            let dr = V::from_slice(&[0, 1, 2].map(|d| self.dr[d][k]));
             (self.p[k], dr, self.r2[k])
         })
     }
