@@ -1,9 +1,9 @@
 //! Two neighbours per instruction: the pair terms are written once over a scalar type
 //! [`Real`] and a vector type [`PairVector`], and run either on one pair (f64 and the spatial
 //! [`Vector`]) or on two pairs at once ([`F64x2`] and [`Lanes`], the same quantity for two
-//! neighbours side by side). An [`F64x2`] is two f64 that the compiler keeps in one 128-bit
-//! register (SSE2 on x86-64, NEON on AArch64, both always present), so each arithmetic operation
-//! of a pair term serves two neighbours.
+//! neighbours side by side). On x86-64 an [`F64x2`] is one 128-bit SSE2 register (SSE2 is part
+//! of the architecture's baseline), so each arithmetic operation of a pair term serves two
+//! neighbours; elsewhere it is two array lanes, which the compiler vectorises where it can.
 //!
 //! A pair sum over lanes adds the even-numbered neighbours of each block in lane 0 and the odd
 //! ones in lane 1, and adds the two lanes at the end. That order depends on the neighbour lists
