@@ -204,6 +204,19 @@ pub struct VerletLists {
     pieces: Vec<Vec<u32>>,
 }
 
+/// Call `f` with the items two at a time, for a test on two lanes: ([x, y], [true, true]), and
+/// for an odd count a last ([z, z], [true, false]), whose second lane is to be ignored.
+#[inline(always)]
+fn in_pairs<T>(items: &[T], mut f: impl FnMut([&T; 2], [bool; 2])) {
+    let mut pairs = items.chunks_exact(2);
+    for two in pairs.by_ref() {
+        f([&two[0], &two[1]], [true, true]);
+    }
+    if let [last] = pairs.remainder() {
+        f([last, last], [true, false]);
+    }
+}
+
 /// Particles per parallel piece of [`VerletLists::build`].
 const PIECE: usize = 512;
 
@@ -253,13 +266,7 @@ impl VerletLists {
                                 kept += usize::from(near[k] && other && keep[k]);
                             }
                         };
-                        let mut pairs = cells.chunks_exact(2);
-                        for two in pairs.by_ref() {
-                            test([&two[0], &two[1]], [true, true]);
-                        }
-                        if let [e] = pairs.remainder() {
-                            test([e, e], [true, false]);
-                        }
+                        in_pairs(cells, &mut test);
                         piece.truncate(base + kept);
                     }
                     *count = (piece.len() - first) as u32;
@@ -279,11 +286,6 @@ impl VerletLists {
     #[inline(always)]
     pub fn of(&self, i: usize) -> &[u32] {
         &self.list[self.start[i] as usize..self.start[i + 1] as usize]
-    }
-
-    /// The number of points the lists index into (every candidate is below it).
-    pub fn points(&self) -> usize {
-        self.points
     }
 }
 
@@ -470,13 +472,9 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
         let pad_dr = [self.h, 0.0, 0.0];
         for run in self.candidates.as_slice().chunks(BLOCK) {
             let mut len = 0;
-            let mut pairs = run.chunks_exact(2);
-            for two in pairs.by_ref() {
-                test(&mut block, [two[0], two[1]], [true, true], &mut len);
-            }
-            if let [j] = pairs.remainder() {
-                test(&mut block, [*j, *j], [true, false], &mut len);
-            }
+            in_pairs(run, |j, keep| {
+                test(&mut block, j.map(|j| *j), keep, &mut len)
+            });
             if len % 2 == 1 {
                 block.set(len, pad, pad_dr, self.h * self.h);
             }
