@@ -192,16 +192,17 @@ pub trait Located<V: Vector> {
     fn smoothing_length(&self) -> f64;
 }
 
-/// Verlet lists in compressed-row form: the candidates of particle i are
-/// `list[start[i]..start[i + 1]]`, every particle within the list radius when it was built.
+/// Verlet lists: for each particle, the indices of its candidate neighbours (a superset of its
+/// neighbours), all below `points`. They are kept in pieces of [`PIECE`] consecutive particles,
+/// each built by one task: the list of particle i is `pieces[i / PIECE][s..ends[i]]`, s being the
+/// end of the previous particle of the same piece (0 for the first), so a parallel build needs no
+/// join.
 #[derive(Clone, Debug, Default)]
 pub struct VerletLists {
-    start: Vec<u32>,
-    list: Vec<u32>,
-    /// The number of points of the grid the lists were built from: every index is below it.
-    points: usize,
-    /// The lists of each chunk of particles, built in parallel, then joined into `list`.
+    ends: Vec<u32>,
     pieces: Vec<Vec<u32>>,
+    /// The number of points the lists index: every index is below it.
+    points: usize,
 }
 
 /// Call `f` with the items two at a time, for a test on two lanes: ([x, y], [true, true]), and
@@ -217,14 +218,56 @@ fn in_pairs<T>(items: &[T], mut f: impl FnMut([&T; 2], [bool; 2])) {
     }
 }
 
-/// Particles per parallel piece of [`VerletLists::build`].
-const PIECE: usize = 512;
+/// Append `items[k]` to `list` for each k where `keep(k)` holds, in order, without a branch:
+/// `write(slots, kept)` is called with the next free slots (one more than the items, for the
+/// ignored lane of [`in_pairs`]) and must store every item it sees at `slots[*kept]`, advancing
+/// `kept` only for the kept ones.
+#[inline(always)]
+fn append_kept(list: &mut Vec<u32>, n: usize, write: impl FnOnce(&mut [u32], &mut usize)) {
+    let base = list.len();
+    list.resize(base + n + 1, 0);
+    let mut kept = 0;
+    write(&mut list[base..], &mut kept);
+    list.truncate(base + kept);
+}
+
+/// Particles per parallel piece of [`VerletLists`].
+pub const PIECE: usize = 512;
 
 impl VerletLists {
+    /// Fill the lists of `out.len()` particles in parallel, one piece of [`PIECE`] particles per
+    /// task: `out[i] = f(i, piece)`, where `f` appends the list of particle i to `piece`.
+    ///
+    /// Every index `f` appends must be below `points`: the sweeps read the candidates without a
+    /// bounds check on that promise, so only this crate fills lists.
+    pub(crate) fn fill<T: Send>(
+        &mut self,
+        points: usize,
+        out: &mut [T],
+        f: impl Fn(usize, &mut Vec<u32>) -> T + Sync,
+    ) {
+        use rayon::prelude::*;
+        let n = out.len();
+        self.ends.clear();
+        self.ends.resize(n, 0);
+        self.pieces.resize_with(n.div_ceil(PIECE), Vec::new);
+        out.par_chunks_mut(PIECE)
+            .zip(self.ends.par_chunks_mut(PIECE))
+            .zip(self.pieces.par_iter_mut())
+            .enumerate()
+            .for_each(|(c, ((out, ends), piece))| {
+                piece.clear();
+                for (k, (o, end)) in out.iter_mut().zip(ends).enumerate() {
+                    *o = f(c * PIECE + k, piece);
+                    *end = piece.len() as u32;
+                }
+            });
+        self.points = points;
+    }
+
     /// Build the lists of the first `n` points from the filled `grid`: all entries within
     /// `radius` of point i (itself excluded), in the grid's order (cells row by row, then the
-    /// order within each cell). One parallel pass over pieces of `PIECE` (512) particles, each into
-    /// its own buffer (kept between builds), then the pieces are joined in order.
+    /// order within each cell).
     pub fn build<V: Vector>(
         &mut self,
         grid: &CellGrid<V>,
@@ -232,60 +275,34 @@ impl VerletLists {
         point: impl Fn(usize) -> V + Sync,
         radius: f64,
     ) {
-        use rayon::prelude::*;
         let r2max = F64x2::splat(radius * radius);
-        self.start.clear();
-        self.start.resize(n + 1, 0);
-        self.pieces.resize_with(n.div_ceil(PIECE), Vec::new);
-        self.start[1..]
-            .par_chunks_mut(PIECE)
-            .zip(self.pieces.par_iter_mut())
-            .enumerate()
-            .for_each(|(c, (counts, piece))| {
-                piece.clear();
-                for (k, count) in counts.iter_mut().enumerate() {
-                    let i = c * PIECE + k;
-                    let r = point(i);
-                    let first = piece.len();
-                    let rows = grid.rows(r);
-                    for &(a, b) in &rows.ranges[..rows.len] {
-                        let cells = &grid.entries[a as usize..b as usize];
-                        // every entry is written, the end advances only for a candidate: no
-                        // branch; entries are tested two at a time (two lanes), so an odd count
-                        // writes one slot past the last entry
-                        let base = piece.len();
-                        piece.resize(base + cells.len() + 1, 0);
-                        let out = &mut piece[base..];
-                        let mut kept = 0;
-                        let mut test = |e: [&Entry<V>; 2], keep: [bool; 2]| {
-                            let dr = Lanes::splat(r) - Lanes::new(e[0].r, e[1].r);
-                            let near = dr.dot(dr).lanes_below(r2max);
-                            for k in 0..2 {
-                                out[kept] = e[k].index;
-                                let other = e[k].index as usize != i;
-                                kept += usize::from(near[k] && other && keep[k]);
-                            }
-                        };
-                        in_pairs(cells, &mut test);
-                        piece.truncate(base + kept);
-                    }
-                    *count = (piece.len() - first) as u32;
-                }
-            });
-        for i in 0..n {
-            self.start[i + 1] += self.start[i];
-        }
-        self.points = grid.entries.len();
-        self.list.clear();
-        for piece in &self.pieces {
-            self.list.extend_from_slice(piece);
-        }
+        self.fill(grid.entries.len(), &mut vec![(); n], |i, list| {
+            let r = point(i);
+            let rows = grid.rows(r);
+            for &(a, b) in &rows.ranges[..rows.len] {
+                let cells = &grid.entries[a as usize..b as usize];
+                // entries are tested two at a time (two lanes)
+                append_kept(list, cells.len(), |slots, kept| {
+                    in_pairs(cells, |e, keep| {
+                        let dr = Lanes::splat(r) - Lanes::new(e[0].r, e[1].r);
+                        let near = dr.dot(dr).lanes_below(r2max);
+                        for k in 0..2 {
+                            slots[*kept] = e[k].index;
+                            let other = e[k].index as usize != i;
+                            *kept += usize::from(near[k] && other && keep[k]);
+                        }
+                    })
+                });
+            }
+        });
     }
 
     /// The candidates of particle i.
     #[inline(always)]
     pub fn of(&self, i: usize) -> &[u32] {
-        &self.list[self.start[i] as usize..self.start[i + 1] as usize]
+        let (piece, k) = (i / PIECE, i % PIECE);
+        let start = if k == 0 { 0 } else { self.ends[i - 1] };
+        &self.pieces[piece][start as usize..self.ends[i] as usize]
     }
 }
 
