@@ -119,6 +119,11 @@ impl<V: Vector> ParticleData<V> {
         self.halo.as_ref()
     }
 
+    /// The Verlet lists (candidates within the support plus the skin).
+    pub(crate) fn lists(&self) -> &VerletLists {
+        &self.lists
+    }
+
     /// The neighbours of local particle `i`: every particle (ghosts included) within the kernel
     /// support, `SUPPORT`·max(h_a, h_b).
     #[inline(always)]
@@ -242,23 +247,77 @@ impl<V: Vector> ParticleData<V> {
         T: Send,
         F: Fn(usize, &P, Neighbours<'_, P, V>) -> T + Sync,
     {
+        self.gather_in(&self.lists, packed, out, f);
+    }
+
+    /// [`ParticleData::gather`] over the candidates of `lists` (built over the same points).
+    pub(crate) fn gather_in<P, T, F>(
+        &self,
+        lists: &VerletLists,
+        packed: &[P],
+        out: &mut Vec<T>,
+        f: F,
+    ) where
+        P: Located<V> + Sync,
+        T: Send,
+        F: Fn(usize, &P, Neighbours<'_, P, V>) -> T + Sync,
+    {
+        out.clear();
+        out.par_extend(
+            packed[..self.n_local]
+                .par_iter()
+                .enumerate()
+                .map(|(i, a)| f(i, a, self.neighbours_in(lists, packed, i))),
+        );
+    }
+
+    /// [`ParticleData::gather`], and on the way `near`, lists over the same points: `f` appends
+    /// the list of particle i to the vector it is given (with [`Neighbours::blocks_listing`]).
+    pub(crate) fn gather_listing<P, T, F>(
+        &self,
+        packed: &[P],
+        out: &mut Vec<T>,
+        near: &mut VerletLists,
+        f: F,
+    ) where
+        P: Located<V> + Sync,
+        T: Send + Default,
+        F: Fn(usize, &P, Neighbours<'_, P, V>, &mut Vec<u32>) -> T + Sync,
+    {
+        out.clear();
+        out.resize_with(self.n_local, T::default);
+        near.fill(self.lists.points(), out, |i, list| {
+            f(
+                i,
+                &packed[i],
+                self.neighbours_in(&self.lists, packed, i),
+                list,
+            )
+        });
+    }
+
+    /// The neighbours of packed entry `i` among its candidates in `lists`.
+    #[inline(always)]
+    fn neighbours_in<'a, P: Located<V>>(
+        &self,
+        lists: &'a VerletLists,
+        packed: &'a [P],
+        i: usize,
+    ) -> Neighbours<'a, P, V> {
         assert_eq!(
             packed.len(),
             self.particles.len(),
             "one packed entry per particle"
         );
-        out.clear();
-        out.par_extend(packed[..self.n_local].par_iter().enumerate().map(|(i, a)| {
-            let neighbours = Neighbours::new(
-                &self.lists,
-                i,
-                packed,
-                a.position(),
-                a.smoothing_length(),
-                self.support,
-            );
-            f(i, a, neighbours)
-        }));
+        let a = &packed[i];
+        Neighbours::new(
+            lists,
+            i,
+            packed,
+            a.position(),
+            a.smoothing_length(),
+            self.support,
+        )
     }
 
     /// Apply `f` to every particle, ghosts included (for purely local updates such as the

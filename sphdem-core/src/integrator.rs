@@ -4,11 +4,16 @@
 //! - start:  r += δ0/2·v̂;  v0 = v;  v, v̂ += δ0/2·f;  ρ += δ0/2·dρ/dt;  t += δ0/2;  zero forces;
 //! - middle: rebuild; P = EOS(ρ); f += pressure + viscosity at the midpoint; δ1 = min of the
 //!   limits; v = v̂ = v0 + (δ0 + δ1)/2·f (×0.98 while t < DAMPTIME);
-//! - end:    r += δ1/2·v̂;  t += δ1/2;  rebuild;  dρ/dt at the end state;  ρ += δ1/2·dρ/dt;
-//!   with `PARTICLE_SHIFTING`, the particle shift (its sums come from the same neighbour sweep).
+//! - end:    r += δ1/2·v̂;  t += δ1/2;  refresh the ghosts;  dρ/dt at the end state;
+//!   ρ += δ1/2·dρ/dt; with `PARTICLE_SHIFTING`, the particle shift (its sums come from the same
+//!   neighbour sweep).
 //!
 //! "Rebuild" refreshes the ghosts and reuses the Verlet lists while no particle has moved more
-//! than half their skin; otherwise it migrates, re-sorts and rebuilds everything.
+//! than half their skin; otherwise it migrates, re-sorts and rebuilds everything. The midpoint
+//! force sweep also lists each particle's candidates within a near skin of the support (the
+//! near lists); the end sums run over them unfiltered, with no rebuild, while no particle has
+//! moved more than half that skin since the midpoint, which is every step at a CFL timestep.
+//! Otherwise the end rebuilds as the middle does and sums over the Verlet lists.
 //!
 //! So positions follow r_{n+1} = r_n + δ0/2 v_n + δ1/2 v_{n+1} and velocities are kicked once by the
 //! midpoint force. The first step has δ0 = 0. sphBoundary particles drift with their v̂ and are
@@ -22,7 +27,7 @@ use crate::halo::Halo;
 use crate::hooks::CustomSim;
 use crate::kernel::{KernelShape, Normalised, ScaledKernel};
 use crate::lanes::{F64x2, Lanes, Real};
-use crate::neighbours::equal_smoothing_lengths;
+use crate::neighbours::{equal_smoothing_lengths, still_near, VerletLists};
 use crate::params::Params;
 use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
 use crate::scheme::Scheme;
@@ -60,6 +65,10 @@ pub struct Simulation<S: Scheme> {
     inv_w_psep: f64,
     force_states: Vec<ForceState<S::V>>,
     forces: Vec<ForceSum<S::V>>,
+    /// The near lists of the midpoint (see [`Neighbours::blocks_listing`]), for the end sums.
+    ///
+    /// [`Neighbours::blocks_listing`]: crate::neighbours::Neighbours::blocks_listing
+    near: VerletLists,
     end_states: Vec<EndState<S::V>>,
     end_sums: Vec<(f64, ShiftSums<S::V>)>,
     _scheme: PhantomData<S>,
@@ -119,6 +128,7 @@ impl<S: Scheme> Simulation<S> {
             inv_w_psep,
             force_states: Vec::new(),
             forces: Vec::new(),
+            near: VerletLists::default(),
             end_states: Vec::new(),
             end_sums: Vec::new(),
             _scheme: PhantomData,
@@ -197,8 +207,9 @@ impl<S: Scheme> Simulation<S> {
         Ok(())
     }
 
-    /// Second half drift, rebuild, continuity (and the shifting sums, from the same neighbours),
-    /// density update, shift.
+    /// Second half drift, ghosts refreshed (and a rebuild unless the near lists of the midpoint
+    /// still hold), continuity (and the shifting sums, from the same neighbours), density
+    /// update, shift.
     fn end(&mut self) -> Result<(), SimError> {
         let half = 0.5 * self.data.globals.dt;
         self.data.locals_mut().par_iter_mut().for_each(|p| {
@@ -207,9 +218,14 @@ impl<S: Scheme> Simulation<S> {
             }
         });
         self.data.globals.time += half;
-        self.timed_rebuild()?;
         let t0 = Instant::now();
-        self.compute_dddt();
+        let near = self.end_states_near();
+        self.data.globals.timers.rebuild += t0.elapsed().as_secs_f64();
+        if !near {
+            self.timed_rebuild()?;
+        }
+        let t0 = Instant::now();
+        self.compute_dddt(near);
         let coeff = self.params.shifting;
         let max_len = 0.2 * self.params.psep;
         self.data
@@ -255,11 +271,13 @@ impl<S: Scheme> Simulation<S> {
         let mut states = std::mem::take(&mut self.force_states);
         self.data.pack(&mut states, ForceState::of);
         let mut forces = std::mem::take(&mut self.forces);
+        let mut near = std::mem::take(&mut self.near);
         if equal_smoothing_lengths(&states) {
-            self.force_sums::<true>(&states, &mut forces);
+            self.force_sums::<true>(&states, &mut forces, &mut near);
         } else {
-            self.force_sums::<false>(&states, &mut forces);
+            self.force_sums::<false>(&states, &mut forces, &mut near);
         }
+        self.near = near;
         let visc = self.visc;
         let cfl = self.params.cfl;
         let dt = self
@@ -287,92 +305,125 @@ impl<S: Scheme> Simulation<S> {
     }
 
     /// The pressure and viscous accelerations of every fluid particle from the packed `states`
-    /// (`EQUAL_H`: every particle in the sums has one smoothing length).
+    /// (`EQUAL_H`: every particle in the sums has one smoothing length), and on the way the near
+    /// lists of every particle in the end sums.
     fn force_sums<const EQUAL_H: bool>(
         &self,
         states: &[ForceState<S::V>],
         forces: &mut Vec<ForceSum<S::V>>,
+        near: &mut VerletLists,
     ) {
         let visc = self.visc;
         let inv_w_psep = self.inv_w_psep;
         let locals = self.data.locals();
-        self.data.gather(states, forces, |i, a, neighbours| {
-            if locals[i].iam != Kind::Sph {
-                return ForceSum {
+        self.data
+            .gather_listing(states, forces, near, |i, a, neighbours, list| {
+                let nothing = ForceSum {
                     hbar: a.h,
                     ..Default::default()
                 };
-            }
-            // two neighbours per instruction: a's state in both lanes, b and b' side by side
-            let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x2>();
-            let (a2, pad) = (ForceState::lanes(a, a), a.weightless());
-            let (mut fp, mut fv) = (Lanes::<S::V>::default(), Lanes::<S::V>::default());
-            let (mut vsig, mut hbar) = (F64x2::splat(0.0), F64x2::splat(a.h));
-            neighbours.blocks::<EQUAL_H>(&pad, |block| {
-                for ([b0, b1], dr, r2) in block.pairs() {
-                    let b = ForceState::lanes(b0, b1);
-                    let r = r2.sqrt();
-                    let pr = pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r);
-                    let anticlumping = if S::ANTICLUMPING {
-                        Some(<S::Kernel as KernelShape>::k(r / pr.hbar) * inv_w_psep)
-                    } else {
-                        None
-                    };
-                    fp += pressure_term(&pr, b.mass, a2.pdr2, b.pdr2, anticlumping);
-                    let (accel, v) = S::Viscosity::accel(&pr, a2.dens, b.dens, b.mass, &visc);
-                    fv += accel;
-                    // plain comparisons (neither can be NaN here): f64::max/min's NaN handling
-                    // costs three instructions on the loop's critical path
-                    vsig = v.larger(vsig);
-                    // with one h, h̄ = h_a: the initial value
-                    if !EQUAL_H {
-                        hbar = pr.hbar.smaller(hbar);
+                if !if_sph_or_sph_boundary(&locals[i]) {
+                    return nothing;
+                }
+                let fluid = locals[i].iam == Kind::Sph;
+                // two neighbours per instruction: a's state in both lanes, b and b' side by side
+                let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x2>();
+                let (a2, pad) = (ForceState::lanes(a, a), a.weightless());
+                let (mut fp, mut fv) = (Lanes::<S::V>::default(), Lanes::<S::V>::default());
+                let (mut vsig, mut hbar) = (F64x2::splat(0.0), F64x2::splat(a.h));
+                neighbours.blocks_listing::<EQUAL_H>(&pad, list, |block| {
+                    // an SPH-boundary particle only lists its near neighbours
+                    if !fluid {
+                        return;
                     }
+                    for ([b0, b1], dr, r2) in block.pairs() {
+                        let b = ForceState::lanes(b0, b1);
+                        let r = r2.sqrt();
+                        let pr =
+                            pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r);
+                        let anticlumping = if S::ANTICLUMPING {
+                            Some(<S::Kernel as KernelShape>::k(r / pr.hbar) * inv_w_psep)
+                        } else {
+                            None
+                        };
+                        fp += pressure_term(&pr, b.mass, a2.pdr2, b.pdr2, anticlumping);
+                        let (accel, v) = S::Viscosity::accel(&pr, a2.dens, b.dens, b.mass, &visc);
+                        fv += accel;
+                        // plain comparisons (neither can be NaN here): f64::max/min's NaN handling
+                        // costs three instructions on the loop's critical path
+                        vsig = v.larger(vsig);
+                        // with one h, h̄ = h_a: the initial value
+                        if !EQUAL_H {
+                            hbar = pr.hbar.smaller(hbar);
+                        }
+                    }
+                });
+                if !fluid {
+                    return nothing;
+                }
+                ForceSum {
+                    fp: fp.sum(),
+                    fv: fv.sum(),
+                    vsig: vsig.largest(),
+                    hbar: hbar.smallest(),
                 }
             });
-            ForceSum {
-                fp: fp.sum(),
-                fv: fv.sum(),
-                vsig: vsig.largest(),
-                hbar: hbar.smallest(),
-            }
-        });
+    }
+
+    /// Refresh the ghosts, pack the end states, and tell whether the near lists of the midpoint
+    /// still hold every neighbour (see [`still_near`]); decided on all ranks together, so that
+    /// every rank sums the same pairs in the same order. While they hold, the end sums need
+    /// neither a rebuild nor the Verlet lists: every end-state neighbour pair was within the
+    /// near skin of the support at the midpoint, where the lists were complete.
+    fn end_states_near(&mut self) -> bool {
+        self.data.sync_ghosts();
+        self.data.pack(&mut self.end_states, EndState::of);
+        let support = <S::Kernel as KernelShape>::SUPPORT;
+        let near = still_near(&self.force_states, &self.end_states, support);
+        self.data.halo().min_all(if near { 1.0 } else { 0.0 }) == 1.0
     }
 
     /// dρ/dt of every fluid and SPH-boundary particle from the continuity equation, and (with
-    /// `PARTICLE_SHIFTING`) the shifting sums, in one pass over the neighbours.
-    fn compute_dddt(&mut self) {
+    /// `PARTICLE_SHIFTING`) the shifting sums, in one pass over the neighbours: over the near
+    /// lists of the midpoint (`near`, with the end states packed) or else over the Verlet lists.
+    fn compute_dddt(&mut self, near: bool) {
         let mut states = std::mem::take(&mut self.end_states);
-        self.data.pack(&mut states, EndState::of);
+        if !near {
+            self.data.pack(&mut states, EndState::of);
+        }
         let mut sums = std::mem::take(&mut self.end_sums);
         if equal_smoothing_lengths(&states) {
-            self.end_sums::<true>(&states, &mut sums);
+            self.end_sums::<true>(&states, &mut sums, near);
         } else {
-            self.end_sums::<false>(&states, &mut sums);
+            self.end_sums::<false>(&states, &mut sums, near);
         }
         self.end_states = states;
         self.end_sums = sums;
     }
 
     /// dρ/dt and the shifting sums of every particle from the packed `states` (`EQUAL_H`: every
-    /// particle in the sums has one smoothing length).
+    /// particle in the sums has one smoothing length), over every candidate of the near lists
+    /// (`near`: their terms beyond the support are exactly zero) or over the neighbours in the
+    /// Verlet lists.
     fn end_sums<const EQUAL_H: bool>(
         &self,
         states: &[EndState<S::V>],
         sums: &mut Vec<(f64, ShiftSums<S::V>)>,
+        near: bool,
     ) {
         let locals = self.data.locals();
-        self.data.gather(states, sums, |i, a, neighbours| {
-            if !if_sph_or_sph_boundary(&locals[i]) {
-                return (0.0, ShiftSums::default());
-            }
-            // two neighbours per instruction: a's state in both lanes, b and b' side by side
-            let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x2>();
-            let (a2, pad) = (EndState::lanes(a, a), a.weightless());
-            let mut dddt = F64x2::splat(0.0);
-            let mut shift = ShiftSums::<Lanes<S::V>>::default();
-            neighbours.blocks::<EQUAL_H>(&pad, |block| {
-                for ([b0, b1], dr, r2) in block.pairs() {
+        let lists = if near { &self.near } else { self.data.lists() };
+        self.data
+            .gather_in(lists, states, sums, |i, a, neighbours| {
+                if !if_sph_or_sph_boundary(&locals[i]) {
+                    return (0.0, ShiftSums::default());
+                }
+                // two neighbours per instruction: a's state in both lanes, b and b' side by side
+                let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x2>();
+                let (a2, pad) = (EndState::lanes(a, a), a.weightless());
+                let mut dddt = F64x2::splat(0.0);
+                let mut shift = ShiftSums::<Lanes<S::V>>::default();
+                let mut add = |[b0, b1]: [&EndState<S::V>; 2], dr, r2: F64x2| {
                     let b = EndState::lanes(b0, b1);
                     let pr = pair::<S::Kernel, S::V, _, EQUAL_H>(
                         &ka,
@@ -386,9 +437,17 @@ impl<S: Scheme> Simulation<S> {
                     if S::PARTICLE_SHIFTING {
                         shift.add(&pr, b.vol, a2.v - b.v, a2.dens - b.dens);
                     }
+                };
+                if near {
+                    neighbours.candidate_pairs(&pad, add);
+                } else {
+                    neighbours.blocks::<EQUAL_H>(&pad, |block| {
+                        for (b, dr, r2) in block.pairs() {
+                            add(b, dr, r2);
+                        }
+                    });
                 }
+                (dddt.sum(), shift.sum())
             });
-            (dddt.sum(), shift.sum())
-        });
     }
 }

@@ -7,7 +7,9 @@
 //! fastest, the three cells of each x-row are one contiguous slice: 1 slice in 1D, 3 in 2D, 9 in 3D.
 //! From the grid, [`VerletLists`] keep for each particle the others within the kernel support plus
 //! a skin, so the lists stay valid while no particle has moved more than half the skin and the
-//! pair loops visit only ~1.5× the true neighbours. The grid knows nothing of SPH.
+//! pair loops visit only ~1.5× the true neighbours. A sweep over the Verlet lists can also write
+//! near lists (the candidates within a much thinner skin, [`NEAR_SKIN`]), which a later sweep
+//! runs through unfiltered while [`still_near`] holds. The grid knows nothing of SPH.
 
 use crate::lanes::{F64x2, Lanes, PairVector, Real};
 use crate::vector::Vector;
@@ -297,6 +299,11 @@ impl VerletLists {
         });
     }
 
+    /// The number of points the lists index.
+    pub(crate) fn points(&self) -> usize {
+        self.points
+    }
+
     /// The candidates of particle i.
     #[inline(always)]
     pub fn of(&self, i: usize) -> &[u32] {
@@ -426,7 +433,20 @@ impl<'a, P, V: Vector> NeighbourBlock<'a, P, V> {
     }
 }
 
+/// The near lists' skin, a fraction of the support radius: [`Neighbours::blocks_listing`] lists
+/// the candidates within (1 + NEAR_SKIN)·support·max(h_a, h_b), which hold every neighbour as
+/// long as no particle has moved more than NEAR_SKIN·support·h/2 (see [`still_near`]).
+pub const NEAR_SKIN: f64 = 0.05;
+
 impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
+    /// Candidate `j` of the lists.
+    #[inline(always)]
+    fn candidate(&self, j: u32) -> &'a P {
+        // SAFETY: the candidates come from `VerletLists`, whose indices are all below `points`,
+        // and `new` checked that `particles` holds that many.
+        unsafe { self.particles.get_unchecked(j as usize) }
+    }
+
     /// Call `f` with the neighbours of each run of [`BLOCK`] candidates, in candidate order (the
     /// same neighbours, test and order as the iterator). Candidates are tested two at a time
     /// (two lanes); each is written to the block and the write position advances only for a
@@ -444,6 +464,33 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     pub fn blocks<'b, const EQUAL_H: bool>(
         self,
         pad: &'b P,
+        f: impl FnMut(&NeighbourBlock<'b, P, V>),
+    ) where
+        'a: 'b,
+    {
+        self.sweep::<EQUAL_H, false>(pad, &mut Vec::new(), f);
+    }
+
+    /// [`Neighbours::blocks`], and on the way the near list of the particle appended to `near`:
+    /// its candidates within (1 + [`NEAR_SKIN`])·support·max(h_a, h_b), in candidate order.
+    #[inline(always)]
+    pub fn blocks_listing<'b, const EQUAL_H: bool>(
+        self,
+        pad: &'b P,
+        near: &mut Vec<u32>,
+        f: impl FnMut(&NeighbourBlock<'b, P, V>),
+    ) where
+        'a: 'b,
+    {
+        self.sweep::<EQUAL_H, true>(pad, near, f);
+    }
+
+    /// The blocks, and with `LIST` the near list appended to `near`.
+    #[inline(always)]
+    fn sweep<'b, const EQUAL_H: bool, const LIST: bool>(
+        self,
+        pad: &'b P,
+        near: &mut Vec<u32>,
         mut f: impl FnMut(&NeighbourBlock<'b, P, V>),
     ) where
         'a: 'b,
@@ -460,45 +507,98 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
             F64x2::splat(self.support2),
             F64x2::splat(self.support2 * self.h * self.h),
         );
-        // Candidates j[0], j[1] (lane k kept only where `keep[k]`) are written to the next free
-        // slots, and a slot is kept only for a neighbour. `len` ≤ candidates seen < BLOCK, so the
-        // `% BLOCK` of `set` changes nothing but lets the compiler drop the bounds checks.
-        let test = |block: &mut NeighbourBlock<'b, P, V>,
-                    j: [u32; 2],
-                    keep: [bool; 2],
-                    len: &mut usize| {
-            // SAFETY: the candidates come from `VerletLists`, whose indices are all below
-            // `points`, and `new` checked that `particles` holds that many.
-            let b = j.map(|j| unsafe { self.particles.get_unchecked(j as usize) });
-            let dr = ra - Lanes::new(b[0].position(), b[1].position());
-            let r2 = dr.dot(dr);
-            let reach2 = if EQUAL_H {
-                reach2_a
-            } else {
-                let hb = F64x2::new(b[0].smoothing_length(), b[1].smoothing_length());
-                let h = hb.larger(ha);
-                support2 * h * h
-            };
-            let near = r2.lanes_below(reach2);
-            let (x, r2) = ([0, 1, 2].map(|d| dr.component(d).lanes()), r2.lanes());
-            for k in 0..2 {
-                block.set(*len, b[k], x.map(|x| x[k]), r2[k]);
-                *len += usize::from(near[k] && keep[k]);
+        let near_factor = F64x2::splat((1.0 + NEAR_SKIN) * (1.0 + NEAR_SKIN));
+        let pad_dr = [self.h, 0.0, 0.0];
+        let candidates = self.candidates.as_slice();
+        let mut runs = |slots: &mut [u32], listed: &mut usize| {
+            for run in candidates.chunks(BLOCK) {
+                // Candidates j[0], j[1] (lane k kept only where `keep[k]`) are written to the
+                // next free slots, and a slot is kept only for a neighbour. `len` ≤ candidates
+                // seen < BLOCK, so the `% BLOCK` of `set` changes nothing but lets the compiler
+                // drop the bounds checks.
+                let mut len = 0;
+                in_pairs(run, |j, keep| {
+                    let b = j.map(|j| self.candidate(*j));
+                    let dr = ra - Lanes::new(b[0].position(), b[1].position());
+                    let r2 = dr.dot(dr);
+                    let reach2 = if EQUAL_H {
+                        reach2_a
+                    } else {
+                        let hb = F64x2::new(b[0].smoothing_length(), b[1].smoothing_length());
+                        let h = hb.larger(ha);
+                        support2 * h * h
+                    };
+                    if LIST {
+                        let close = r2.lanes_below(reach2 * near_factor);
+                        for k in 0..2 {
+                            slots[*listed] = *j[k];
+                            *listed += usize::from(close[k] && keep[k]);
+                        }
+                    }
+                    let neighbour = r2.lanes_below(reach2);
+                    let (x, r2) = ([0, 1, 2].map(|d| dr.component(d).lanes()), r2.lanes());
+                    for k in 0..2 {
+                        block.set(len, b[k], x.map(|x| x[k]), r2[k]);
+                        len += usize::from(neighbour[k] && keep[k]);
+                    }
+                });
+                if len % 2 == 1 {
+                    block.set(len, pad, pad_dr, self.h * self.h);
+                }
+                block.len = len;
+                f(&block);
             }
         };
-        let pad_dr = [self.h, 0.0, 0.0];
-        for run in self.candidates.as_slice().chunks(BLOCK) {
-            let mut len = 0;
-            in_pairs(run, |j, keep| {
-                test(&mut block, j.map(|j| *j), keep, &mut len)
-            });
-            if len % 2 == 1 {
-                block.set(len, pad, pad_dr, self.h * self.h);
-            }
-            block.len = len;
-            f(&block);
+        if LIST {
+            append_kept(near, candidates.len(), runs);
+        } else {
+            runs(&mut [], &mut 0);
         }
     }
+
+    /// Call `f` with every candidate, unfiltered, two at a time side by side: ([b, b'], r_ab in
+    /// lanes, |r_ab|² in lanes), in candidate order, an odd count completed by `pad` at
+    /// r_ab = (h_a, 0, 0). For lists whose candidates beyond the support add exactly nothing
+    /// (the near lists, in sums of terms proportional to ∇W).
+    #[inline(always)]
+    pub fn candidate_pairs<'b>(self, pad: &'b P, mut f: impl FnMut([&'b P; 2], Lanes<V>, F64x2))
+    where
+        'a: 'b,
+    {
+        let pad_dr = V::from_slice(&[self.h, 0.0, 0.0]);
+        in_pairs(self.candidates.as_slice(), |j, keep| {
+            let b0 = self.candidate(*j[0]);
+            let (b1, dr1) = if keep[1] {
+                let b1 = self.candidate(*j[1]);
+                (b1, self.r - b1.position())
+            } else {
+                (pad, pad_dr)
+            };
+            let dr = Lanes::new(self.r - b0.position(), dr1);
+            f([b0, b1], dr, dr.dot(dr));
+        });
+    }
+}
+
+/// Whether near lists built (by [`Neighbours::blocks_listing`]) over the points `then` still hold
+/// every neighbour of the points `now`: the same number of points, each with the same h, and
+/// none that moved further than NEAR_SKIN·`support`·h/2 (then no pair came closer by more than
+/// the near skin, which is at least NEAR_SKIN·support·(h_a + h_b)/2). Points at infinity in both
+/// (outside the sums) count as unmoved.
+pub fn still_near<P, Q, V>(then: &[P], now: &[Q], support: f64) -> bool
+where
+    P: Located<V> + Sync,
+    Q: Located<V> + Sync,
+    V: Vector,
+{
+    use rayon::prelude::*;
+    let half_skin = 0.5 * NEAR_SKIN * support;
+    then.len() == now.len()
+        && then.par_iter().zip(now).all(|(a, b)| {
+            let (h, moved2) = (a.smoothing_length(), (a.position() - b.position()).norm2());
+            let outside = !(a.position().is_finite() || b.position().is_finite());
+            h == b.smoothing_length() && (moved2 < (half_skin * h).powi(2) || outside)
+        })
 }
 
 /// Whether every point with a finite position has the same smoothing length, so that

@@ -1,0 +1,217 @@
+//! The near lists: the midpoint force sweep lists each particle's candidates within the near
+//! skin of the support, and the end sums run over them unfiltered while no particle has moved
+//! more than half the skin, otherwise over the Verlet lists. Both must give the same sums.
+
+use glam::DVec2;
+use sphdem_core::kernel::{KernelShape, Wendland};
+use sphdem_core::lanes::PairVector;
+use sphdem_core::neighbours::{still_near, CellGrid, Neighbours, VerletLists, BLOCK, NEAR_SKIN};
+use sphdem_core::prelude::*;
+use sphdem_core::sph::pair_state::EndState;
+use sphdem_core::sph::viscosity::Monaghan;
+use sphdem_tests::{lattice, periodic_box};
+
+/// Reproducible numbers in [0, 1) (a 64-bit LCG from `seed`).
+fn uniform(seed: u64) -> impl FnMut() -> f64 {
+    let mut s = seed;
+    move || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// 300 scattered states in the unit square with h in [h0, 1.5 h0), and their Verlet lists
+/// (support 2 plus a skin of 20 %), built as the particle container builds them.
+fn scattered(h0: f64) -> (Vec<EndState<DVec2>>, VerletLists) {
+    let mut rnd = uniform(99);
+    let states: Vec<EndState<DVec2>> = (0..300)
+        .map(|_| EndState {
+            r: DVec2::new(rnd(), rnd()),
+            h: h0 * (1.0 + 0.5 * rnd()),
+            mass: 1.0,
+            ..Default::default()
+        })
+        .collect();
+    let radius = 2.4 * 1.5 * h0;
+    let mut grid = CellGrid::default();
+    grid.reshape(DVec2::ZERO, DVec2::ONE, radius);
+    grid.fill(states.len(), |i| (states[i].r, states[i].h));
+    let mut lists = VerletLists::default();
+    lists.build(&grid, states.len(), |i| states[i].r, radius);
+    (states, lists)
+}
+
+fn neighbours<'a>(
+    lists: &'a VerletLists,
+    states: &'a [EndState<DVec2>],
+    i: usize,
+) -> Neighbours<'a, EndState<DVec2>, DVec2> {
+    Neighbours::new(lists, i, states, states[i].r, states[i].h, 2.0)
+}
+
+#[test]
+fn blocks_listing_lists_the_candidates_within_the_near_skin_and_blocks_as_before() {
+    let (states, lists) = scattered(0.07);
+    let (mut listed, mut beyond_support, mut longest) = (0, 0, 0);
+    for (i, a) in states.iter().enumerate() {
+        let pad = a.weightless();
+        let (mut plain, mut with_list) = (Vec::new(), Vec::new());
+        neighbours(&lists, &states, i).blocks::<false>(&pad, |block| {
+            plain.extend(block.iter().map(|(b, dr, r2)| (b.r, dr, r2)));
+        });
+        let mut near = vec![7u32]; // appended to, not overwritten
+        neighbours(&lists, &states, i).blocks_listing::<false>(&pad, &mut near, |block| {
+            with_list.extend(block.iter().map(|(b, dr, r2)| (b.r, dr, r2)));
+        });
+        assert_eq!(plain, with_list, "particle {i}: the same blocks");
+        assert_eq!(near[0], 7);
+        // the candidates within (1 + NEAR_SKIN)·2·max(h_a, h_b), in candidate order
+        let expected: Vec<u32> = lists
+            .of(i)
+            .iter()
+            .copied()
+            .filter(|&j| {
+                let b = &states[j as usize];
+                let reach = (1.0 + NEAR_SKIN) * 2.0 * a.h.max(b.h);
+                (a.r - b.r).length() < reach
+            })
+            .collect();
+        assert_eq!(near[1..], expected[..], "particle {i}");
+        listed += expected.len();
+        longest = longest.max(lists.of(i).len());
+        beyond_support += expected.len() - plain.len();
+    }
+    assert!(listed > 20 * states.len(), "{listed} listed");
+    assert!(
+        longest > BLOCK,
+        "candidates span several blocks ({longest})"
+    );
+    assert!(
+        beyond_support > 0,
+        "some listed candidates are beyond the support"
+    );
+}
+
+#[test]
+fn candidate_pairs_yield_every_candidate_in_order_and_pad_an_odd_count() {
+    let (states, lists) = scattered(0.04);
+    let mut odd = 0;
+    for (i, a) in states.iter().enumerate() {
+        let pad = a.weightless();
+        let mut seen = Vec::new();
+        neighbours(&lists, &states, i).candidate_pairs(&pad, |b, dr, r2| {
+            let (x, y, r2) = (dr.component(0).lanes(), dr.component(1).lanes(), r2.lanes());
+            seen.extend([0, 1].map(|k| (b[k], DVec2::new(x[k], y[k]), r2[k])));
+        });
+        let candidates = lists.of(i);
+        assert_eq!(seen.len(), candidates.len().next_multiple_of(2));
+        for (&(b, dr, r2), &j) in seen.iter().zip(candidates) {
+            let expected = &states[j as usize];
+            assert!(std::ptr::eq(b, expected), "particle {i}: candidate order");
+            assert_eq!(
+                (dr, r2),
+                (a.r - expected.r, (a.r - expected.r).length_squared())
+            );
+        }
+        if let Some(&(b, dr, r2)) = seen.get(candidates.len()) {
+            odd += 1;
+            assert!(std::ptr::eq(b, &pad), "the last of an odd count is the pad");
+            assert_eq!((dr, r2), (DVec2::new(a.h, 0.0), a.h * a.h));
+        }
+    }
+    assert!(odd > 0, "some particles have an odd number of candidates");
+}
+
+#[test]
+fn near_lists_hold_until_a_point_moves_half_the_skin() {
+    let (then, _) = scattered(0.04);
+    let support = 2.0;
+    let moved = |k: usize, by: f64| {
+        let mut now = then.clone();
+        now[k].r.y += by * NEAR_SKIN * support * now[k].h;
+        now
+    };
+    assert!(still_near(&then, &then, support));
+    assert!(still_near(&then, &moved(17, 0.49), support));
+    assert!(!still_near(&then, &moved(17, 0.51), support));
+    assert!(!still_near(&then, &then[1..], support), "a point fewer");
+    let mut wider = then.clone();
+    wider[3].h *= 1.01;
+    assert!(!still_near(&then, &wider, support), "a changed h");
+    // points outside the sums (at infinity) in both count as unmoved, in one only not
+    let mut outside = then.clone();
+    outside[5].r = DVec2::INFINITY;
+    assert!(still_near(&outside, &outside, support));
+    assert!(!still_near(&then, &outside, support));
+    let mut lost = then.clone();
+    lost[5].r.x = f64::NAN;
+    assert!(!still_near(&then, &lost, support), "a NaN position");
+}
+
+struct Shifted;
+impl Scheme for Shifted {
+    type V = DVec2;
+    type Kernel = Wendland;
+    type Viscosity = Monaghan;
+    const ANTICLUMPING: bool = false;
+    const PARTICLE_SHIFTING: bool = true;
+}
+
+/// Translates every particle by `by` before each end: a symmetry of the periodic box, but a
+/// move further than half the near skin, so the end sums fall back to the Verlet lists.
+struct Translate {
+    by: DVec2,
+}
+impl CustomSim<DVec2> for Translate {
+    fn before_end(&mut self, data: &mut ParticleData<DVec2>) {
+        for p in data.locals_mut() {
+            p.r += self.by;
+        }
+    }
+}
+
+#[test]
+fn end_sums_over_the_near_lists_equal_those_over_the_verlet_lists() {
+    let n = 20;
+    let mut jitter = uniform(5);
+    let mut speed = uniform(6);
+    let mut ps = lattice(
+        n,
+        2.0,
+        |_| DVec2::new(jitter() - 0.5, jitter() - 0.5) * 0.2,
+        |_| DVec2::new(speed() - 0.5, speed() - 0.5),
+    );
+    ps.sort_by_key(|p| p.tag);
+    let params = periodic_box(2, n, 2.0);
+    let h = params.hfac * params.psep;
+    let simulation = |ps| {
+        let halo = SerialHalo::new(params.boundaries::<DVec2>());
+        Simulation::<Shifted>::new(ps, params.clone(), Globals::default(), Box::new(halo)).unwrap()
+    };
+    let (mut near, mut verlet) = (simulation(ps.clone()), simulation(ps));
+    // twice the largest move the near lists allow, diagonally
+    let by = DVec2::ONE.normalize() * NEAR_SKIN * <Wendland as KernelShape>::SUPPORT * h;
+    let mut translate = Translate { by };
+    for _ in 0..20 {
+        near.step(&mut NoHooks).unwrap();
+        verlet.step(&mut translate).unwrap();
+    }
+    let by_tag = |sim: &Simulation<Shifted>| {
+        let mut ps = sim.data.locals().to_vec();
+        ps.sort_by_key(|p| p.tag);
+        ps
+    };
+    let (a, b) = (by_tag(&near), by_tag(&verlet));
+    let (mut dens, mut vel) = (0.0f64, 0.0f64);
+    for (p, q) in a.iter().zip(&b) {
+        dens = dens.max((p.dens - q.dens).abs() / p.dens);
+        vel = vel.max((p.v - q.v).length());
+    }
+    eprintln!("largest differences: density {dens:e}, velocity {vel:e}");
+    assert!(
+        dens < 1e-12 && vel < 1e-12,
+        "density {dens:e}, velocity {vel:e}"
+    );
+}
