@@ -119,8 +119,9 @@ impl<V: Vector> ParticleData<V> {
         self.halo.as_ref()
     }
 
-    /// The Verlet lists (candidates within the support plus the skin).
-    pub(crate) fn lists(&self) -> &VerletLists {
+    /// The Verlet lists of the local particles: their candidates (indices into
+    /// [`ParticleData::all`]) within the kernel support plus the skin, as of the last rebuild.
+    pub fn lists(&self) -> &VerletLists {
         &self.lists
     }
 
@@ -269,31 +270,6 @@ impl<V: Vector> ParticleData<V> {
                 .enumerate()
                 .map(|(i, a)| f(i, a, self.neighbours_in(lists, packed, i))),
         );
-    }
-
-    /// [`ParticleData::gather`], and on the way `near`, lists over the same points: `f` appends
-    /// the list of particle i to the vector it is given (with [`Neighbours::blocks_listing`]).
-    pub(crate) fn gather_listing<P, T, F>(
-        &self,
-        packed: &[P],
-        out: &mut Vec<T>,
-        near: &mut VerletLists,
-        f: F,
-    ) where
-        P: Located<V> + Sync,
-        T: Send + Default,
-        F: Fn(usize, &P, Neighbours<'_, P, V>, &mut Vec<u32>) -> T + Sync,
-    {
-        out.clear();
-        out.resize_with(self.n_local, T::default);
-        near.fill(self.lists.points(), out, |i, list| {
-            f(
-                i,
-                &packed[i],
-                self.neighbours_in(&self.lists, packed, i),
-                list,
-            )
-        });
     }
 
     /// The neighbours of packed entry `i` among its candidates in `lists`.

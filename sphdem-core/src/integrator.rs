@@ -4,16 +4,14 @@
 //! - start:  r += δ0/2·v̂;  v0 = v;  v, v̂ += δ0/2·f;  ρ += δ0/2·dρ/dt;  t += δ0/2;  zero forces;
 //! - middle: rebuild; P = EOS(ρ); f += pressure + viscosity at the midpoint; δ1 = min of the
 //!   limits; v = v̂ = v0 + (δ0 + δ1)/2·f (×0.98 while t < DAMPTIME);
-//! - end:    r += δ1/2·v̂;  t += δ1/2;  refresh the ghosts;  dρ/dt at the end state;
-//!   ρ += δ1/2·dρ/dt; with `PARTICLE_SHIFTING`, the particle shift (its sums come from the same
-//!   neighbour sweep).
+//! - end:    r += δ1/2·v̂;  t += δ1/2;  rebuild;  dρ/dt at the end state;  ρ += δ1/2·dρ/dt;
+//!   with `PARTICLE_SHIFTING`, the particle shift (its sums come from the same neighbour sweep).
 //!
 //! "Rebuild" refreshes the ghosts and reuses the Verlet lists while no particle has moved more
-//! than half their skin; otherwise it migrates, re-sorts and rebuilds everything. The midpoint
-//! force sweep also lists each particle's candidates within a near skin of the support (the
-//! near lists); the end sums run over them unfiltered, with no rebuild, while no particle has
-//! moved more than half that skin since the midpoint, which is every step at a CFL timestep.
-//! Otherwise the end rebuilds as the middle does and sums over the Verlet lists.
+//! than half their skin; otherwise it migrates, re-sorts and rebuilds everything. Both pair
+//! sums run unfiltered through the near lists (the Verlet candidates within a 5 % skin of the
+//! support), rebuilt from the Verlet lists whenever a particle has moved half that skin since
+//! they were built: about every third sweep at a CFL timestep.
 //!
 //! So positions follow r_{n+1} = r_n + δ0/2 v_n + δ1/2 v_{n+1} and velocities are kicked once by the
 //! midpoint force. The first step has δ0 = 0. sphBoundary particles drift with their v̂ and are
@@ -27,7 +25,7 @@ use crate::halo::Halo;
 use crate::hooks::CustomSim;
 use crate::kernel::{KernelShape, Normalised, ScaledKernel};
 use crate::lanes::{F64x2, Lanes, Real};
-use crate::neighbours::{equal_smoothing_lengths, still_near, VerletLists};
+use crate::neighbours::{equal_smoothing_lengths, Located, NearLists};
 use crate::params::Params;
 use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
 use crate::scheme::Scheme;
@@ -65,10 +63,8 @@ pub struct Simulation<S: Scheme> {
     inv_w_psep: f64,
     force_states: Vec<ForceState<S::V>>,
     forces: Vec<ForceSum<S::V>>,
-    /// The near lists of the midpoint (see [`Neighbours::blocks_listing`]), for the end sums.
-    ///
-    /// [`Neighbours::blocks_listing`]: crate::neighbours::Neighbours::blocks_listing
-    near: VerletLists,
+    /// The near lists every pair sum runs through.
+    near: NearLists<S::V>,
     end_states: Vec<EndState<S::V>>,
     end_sums: Vec<(f64, ShiftSums<S::V>)>,
     _scheme: PhantomData<S>,
@@ -128,7 +124,7 @@ impl<S: Scheme> Simulation<S> {
             inv_w_psep,
             force_states: Vec::new(),
             forces: Vec::new(),
-            near: VerletLists::default(),
+            near: NearLists::default(),
             end_states: Vec::new(),
             end_sums: Vec::new(),
             _scheme: PhantomData,
@@ -207,9 +203,8 @@ impl<S: Scheme> Simulation<S> {
         Ok(())
     }
 
-    /// Second half drift, ghosts refreshed (and a rebuild unless the near lists of the midpoint
-    /// still hold), continuity (and the shifting sums, from the same neighbours), density
-    /// update, shift.
+    /// Second half drift, rebuild, continuity (and the shifting sums, from the same neighbours),
+    /// density update, shift.
     fn end(&mut self) -> Result<(), SimError> {
         let half = 0.5 * self.data.globals.dt;
         self.data.locals_mut().par_iter_mut().for_each(|p| {
@@ -218,14 +213,9 @@ impl<S: Scheme> Simulation<S> {
             }
         });
         self.data.globals.time += half;
+        self.timed_rebuild()?;
         let t0 = Instant::now();
-        let near = self.end_states_near();
-        self.data.globals.timers.rebuild += t0.elapsed().as_secs_f64();
-        if !near {
-            self.timed_rebuild()?;
-        }
-        let t0 = Instant::now();
-        self.compute_dddt(near);
+        self.compute_dddt();
         let coeff = self.params.shifting;
         let max_len = 0.2 * self.params.psep;
         self.data
@@ -270,14 +260,13 @@ impl<S: Scheme> Simulation<S> {
             .for_each_all(|q| q.press = tait_pressure(q.dens, prb, refd, gamma));
         let mut states = std::mem::take(&mut self.force_states);
         self.data.pack(&mut states, ForceState::of);
+        self.hold_near_lists(&states);
         let mut forces = std::mem::take(&mut self.forces);
-        let mut near = std::mem::take(&mut self.near);
         if equal_smoothing_lengths(&states) {
-            self.force_sums::<true>(&states, &mut forces, &mut near);
+            self.force_sums::<true>(&states, &mut forces);
         } else {
-            self.force_sums::<false>(&states, &mut forces, &mut near);
+            self.force_sums::<false>(&states, &mut forces);
         }
-        self.near = near;
         let visc = self.visc;
         let cfl = self.params.cfl;
         let dt = self
@@ -304,63 +293,74 @@ impl<S: Scheme> Simulation<S> {
         dt
     }
 
+    /// Make the near lists hold every neighbour of the packed `states`: rebuilt from the Verlet
+    /// lists unless they still hold (decided on all ranks together, so that every rank sums the
+    /// same pairs in the same order).
+    fn hold_near_lists<P: Located<S::V> + Sync>(&mut self, states: &[P]) {
+        let support = <S::Kernel as KernelShape>::SUPPORT;
+        let hold = self.near.hold(states, support);
+        if self.data.halo().min_all(if hold { 1.0 } else { 0.0 }) < 1.0 {
+            let t0 = Instant::now();
+            let n = self.data.locals().len();
+            self.near.build(self.data.lists(), states, n, support);
+            self.data.globals.timers.rebuild += t0.elapsed().as_secs_f64();
+        }
+    }
+
     /// The pressure and viscous accelerations of every fluid particle from the packed `states`
-    /// (`EQUAL_H`: every particle in the sums has one smoothing length), and on the way the near
-    /// lists of every particle in the end sums.
+    /// (`EQUAL_H`: every particle in the sums has one smoothing length), over the near lists.
+    /// The signal velocity and the smallest h̄ are taken over the neighbours only.
     fn force_sums<const EQUAL_H: bool>(
         &self,
         states: &[ForceState<S::V>],
         forces: &mut Vec<ForceSum<S::V>>,
-        near: &mut VerletLists,
     ) {
         let visc = self.visc;
         let inv_w_psep = self.inv_w_psep;
+        let support2 = F64x2::splat(<S::Kernel as KernelShape>::SUPPORT.powi(2));
         let locals = self.data.locals();
+        let near = self.near.lists();
         self.data
-            .gather_listing(states, forces, near, |i, a, neighbours, list| {
-                let nothing = ForceSum {
-                    hbar: a.h,
-                    ..Default::default()
-                };
-                if !if_sph_or_sph_boundary(&locals[i]) {
-                    return nothing;
+            .gather_in(near, states, forces, |i, a, neighbours| {
+                if locals[i].iam != Kind::Sph {
+                    return ForceSum {
+                        hbar: a.h,
+                        ..Default::default()
+                    };
                 }
-                let fluid = locals[i].iam == Kind::Sph;
                 // two neighbours per instruction: a's state in both lanes, b and b' side by side
                 let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x2>();
                 let (a2, pad) = (ForceState::lanes(a, a), a.weightless());
+                let reach2_a = support2 * a2.h * a2.h;
                 let (mut fp, mut fv) = (Lanes::<S::V>::default(), Lanes::<S::V>::default());
                 let (mut vsig, mut hbar) = (F64x2::splat(0.0), F64x2::splat(a.h));
-                neighbours.blocks_listing::<EQUAL_H>(&pad, list, |block| {
-                    // an SPH-boundary particle only lists its near neighbours
-                    if !fluid {
-                        return;
-                    }
-                    for ([b0, b1], dr, r2) in block.pairs() {
-                        let b = ForceState::lanes(b0, b1);
-                        let r = r2.sqrt();
-                        let pr =
-                            pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r);
-                        let anticlumping = if S::ANTICLUMPING {
-                            Some(<S::Kernel as KernelShape>::k(r / pr.hbar) * inv_w_psep)
-                        } else {
-                            None
-                        };
-                        fp += pressure_term(&pr, b.mass, a2.pdr2, b.pdr2, anticlumping);
-                        let (accel, v) = S::Viscosity::accel(&pr, a2.dens, b.dens, b.mass, &visc);
-                        fv += accel;
-                        // plain comparisons (neither can be NaN here): f64::max/min's NaN handling
-                        // costs three instructions on the loop's critical path
-                        vsig = v.larger(vsig);
-                        // with one h, h̄ = h_a: the initial value
-                        if !EQUAL_H {
-                            hbar = pr.hbar.smaller(hbar);
-                        }
+                neighbours.candidate_pairs(&pad, |[b0, b1], dr, r2| {
+                    let b = ForceState::lanes(b0, b1);
+                    let r = r2.sqrt();
+                    let pr = pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r);
+                    let anticlumping = if S::ANTICLUMPING {
+                        Some(<S::Kernel as KernelShape>::k(r / pr.hbar) * inv_w_psep)
+                    } else {
+                        None
+                    };
+                    fp += pressure_term(&pr, b.mass, a2.pdr2, b.pdr2, anticlumping);
+                    let (accel, v) = S::Viscosity::accel(&pr, a2.dens, b.dens, b.mass, &visc);
+                    fv += accel;
+                    // the neighbours among the candidates (the others add zero to the forces)
+                    let reach2 = if EQUAL_H {
+                        reach2_a
+                    } else {
+                        let h = b.h.larger(a2.h);
+                        support2 * h * h
+                    };
+                    // plain comparisons (neither can be NaN here): f64::max/min's NaN handling
+                    // costs three instructions on the loop's critical path
+                    vsig = r2.select_below(reach2, v, F64x2::splat(0.0)).larger(vsig);
+                    // with one h, h̄ = h_a: the initial value
+                    if !EQUAL_H {
+                        hbar = r2.select_below(reach2, pr.hbar, hbar).smaller(hbar);
                     }
                 });
-                if !fluid {
-                    return nothing;
-                }
                 ForceSum {
                     fp: fp.sum(),
                     fv: fv.sum(),
@@ -370,84 +370,51 @@ impl<S: Scheme> Simulation<S> {
             });
     }
 
-    /// Refresh the ghosts, pack the end states, and tell whether the near lists of the midpoint
-    /// still hold every neighbour (see [`still_near`]); decided on all ranks together, so that
-    /// every rank sums the same pairs in the same order. While they hold, the end sums need
-    /// neither a rebuild nor the Verlet lists: every end-state neighbour pair was within the
-    /// near skin of the support at the midpoint, where the lists were complete.
-    fn end_states_near(&mut self) -> bool {
-        self.data.sync_ghosts();
-        self.data.pack(&mut self.end_states, EndState::of);
-        let support = <S::Kernel as KernelShape>::SUPPORT;
-        let near = still_near(&self.force_states, &self.end_states, support);
-        self.data.halo().min_all(if near { 1.0 } else { 0.0 }) == 1.0
-    }
-
     /// dρ/dt of every fluid and SPH-boundary particle from the continuity equation, and (with
-    /// `PARTICLE_SHIFTING`) the shifting sums, in one pass over the neighbours: over the near
-    /// lists of the midpoint (`near`, with the end states packed) or else over the Verlet lists.
-    fn compute_dddt(&mut self, near: bool) {
+    /// `PARTICLE_SHIFTING`) the shifting sums, in one pass over the near lists.
+    fn compute_dddt(&mut self) {
         let mut states = std::mem::take(&mut self.end_states);
-        if !near {
-            self.data.pack(&mut states, EndState::of);
-        }
+        self.data.pack(&mut states, EndState::of);
+        self.hold_near_lists(&states);
         let mut sums = std::mem::take(&mut self.end_sums);
         if equal_smoothing_lengths(&states) {
-            self.end_sums::<true>(&states, &mut sums, near);
+            self.end_sums::<true>(&states, &mut sums);
         } else {
-            self.end_sums::<false>(&states, &mut sums, near);
+            self.end_sums::<false>(&states, &mut sums);
         }
         self.end_states = states;
         self.end_sums = sums;
     }
 
     /// dρ/dt and the shifting sums of every particle from the packed `states` (`EQUAL_H`: every
-    /// particle in the sums has one smoothing length), over every candidate of the near lists
-    /// (`near`: their terms beyond the support are exactly zero) or over the neighbours in the
-    /// Verlet lists.
+    /// particle in the sums has one smoothing length), over every candidate of the near lists:
+    /// every term is proportional to ∇W, so those beyond the support are exactly zero.
     fn end_sums<const EQUAL_H: bool>(
         &self,
         states: &[EndState<S::V>],
         sums: &mut Vec<(f64, ShiftSums<S::V>)>,
-        near: bool,
     ) {
         let locals = self.data.locals();
-        let lists = if near { &self.near } else { self.data.lists() };
-        self.data
-            .gather_in(lists, states, sums, |i, a, neighbours| {
-                if !if_sph_or_sph_boundary(&locals[i]) {
-                    return (0.0, ShiftSums::default());
+        let near = self.near.lists();
+        self.data.gather_in(near, states, sums, |i, a, neighbours| {
+            if !if_sph_or_sph_boundary(&locals[i]) {
+                return (0.0, ShiftSums::default());
+            }
+            // two neighbours per instruction: a's state in both lanes, b and b' side by side
+            let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x2>();
+            let (a2, pad) = (EndState::lanes(a, a), a.weightless());
+            let mut dddt = F64x2::splat(0.0);
+            let mut shift = ShiftSums::<Lanes<S::V>>::default();
+            neighbours.candidate_pairs(&pad, |[b0, b1], dr, r2| {
+                let b = EndState::lanes(b0, b1);
+                let pr =
+                    pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r2.sqrt());
+                dddt += dddt_term(&pr, b.mass);
+                if S::PARTICLE_SHIFTING {
+                    shift.add(&pr, b.vol, a2.v - b.v, a2.dens - b.dens);
                 }
-                // two neighbours per instruction: a's state in both lanes, b and b' side by side
-                let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x2>();
-                let (a2, pad) = (EndState::lanes(a, a), a.weightless());
-                let mut dddt = F64x2::splat(0.0);
-                let mut shift = ShiftSums::<Lanes<S::V>>::default();
-                let mut add = |[b0, b1]: [&EndState<S::V>; 2], dr, r2: F64x2| {
-                    let b = EndState::lanes(b0, b1);
-                    let pr = pair::<S::Kernel, S::V, _, EQUAL_H>(
-                        &ka,
-                        a2.vhat,
-                        b.h,
-                        b.vhat,
-                        dr,
-                        r2.sqrt(),
-                    );
-                    dddt += dddt_term(&pr, b.mass);
-                    if S::PARTICLE_SHIFTING {
-                        shift.add(&pr, b.vol, a2.v - b.v, a2.dens - b.dens);
-                    }
-                };
-                if near {
-                    neighbours.candidate_pairs(&pad, add);
-                } else {
-                    neighbours.blocks::<EQUAL_H>(&pad, |block| {
-                        for (b, dr, r2) in block.pairs() {
-                            add(b, dr, r2);
-                        }
-                    });
-                }
-                (dddt.sum(), shift.sum())
             });
+            (dddt.sum(), shift.sum())
+        });
     }
 }

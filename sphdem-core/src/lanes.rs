@@ -5,7 +5,7 @@
 //! of the architecture's baseline), so each arithmetic operation of a pair term serves two
 //! neighbours; elsewhere it is two array lanes, which the compiler vectorises where it can.
 //!
-//! A pair sum over lanes adds the even-numbered neighbours of each block in lane 0 and the odd
+//! A pair sum over lanes adds the even-numbered candidates of a near list in lane 0 and the odd
 //! ones in lane 1, and adds the two lanes at the end. That order depends on the neighbour lists
 //! only, so the sums are the same on any number of threads and ranks.
 
@@ -145,6 +145,11 @@ impl F64x2 {
     #[inline(always)]
     pub fn lanes_below(self, y: Self) -> [bool; 2] {
         simd::mask_lanes(simd::lt(self.0, y.0))
+    }
+    /// Lane by lane, `then` where this lane is below the same lane of `limit`, else `otherwise`.
+    #[inline(always)]
+    pub fn select_below(self, limit: Self, then: Self, otherwise: Self) -> Self {
+        F64x2(simd::select(simd::lt(self.0, limit.0), then.0, otherwise.0))
     }
     /// The smaller lane (plain comparison).
     #[inline(always)]

@@ -7,13 +7,12 @@
 //! fastest, the three cells of each x-row are one contiguous slice: 1 slice in 1D, 3 in 2D, 9 in 3D.
 //! From the grid, [`VerletLists`] keep for each particle the others within the kernel support plus
 //! a skin, so the lists stay valid while no particle has moved more than half the skin and the
-//! pair loops visit only ~1.5× the true neighbours. A sweep over the Verlet lists can also write
-//! near lists (the candidates within a much thinner skin, [`NEAR_SKIN`]), which a later sweep
-//! runs through unfiltered while [`still_near`] holds. The grid knows nothing of SPH.
+//! pair loops visit only ~1.5× the true neighbours. From the Verlet lists, [`NearLists`] keep
+//! the candidates within a much thinner skin ([`NEAR_SKIN`]), which the sums run through
+//! unfiltered while [`still_near`] says they hold. The grid knows nothing of SPH.
 
 use crate::lanes::{F64x2, Lanes, PairVector, Real};
 use crate::vector::Vector;
-use std::marker::PhantomData;
 
 /// What the grid stores for each particle: read sequentially in the pair loops.
 #[derive(Copy, Clone, Debug, Default)]
@@ -299,11 +298,6 @@ impl VerletLists {
         });
     }
 
-    /// The number of points the lists index.
-    pub(crate) fn points(&self) -> usize {
-        self.points
-    }
-
     /// The candidates of particle i.
     #[inline(always)]
     pub fn of(&self, i: usize) -> &[u32] {
@@ -379,197 +373,31 @@ impl<'a, P: Located<V>, V: Vector> Iterator for Neighbours<'a, P, V> {
     }
 }
 
-/// How many candidates [`Neighbours::blocks`] examines at a time.
-pub const BLOCK: usize = 32;
-
-/// The neighbours found among up to [`BLOCK`] consecutive candidates of one particle, packed at
-/// the front in candidate order: the neighbour, r_ab (component by component, so that two
-/// neighbours' components load as one pair of lanes) and |r_ab|². An odd number of neighbours is
-/// followed by the pad that [`Neighbours::blocks`] was given, so they can be read in pairs.
-#[derive(Copy, Clone, Debug)]
-pub struct NeighbourBlock<'a, P, V: Vector> {
-    p: [&'a P; BLOCK],
-    dr: [[f64; BLOCK]; 3],
-    r2: [f64; BLOCK],
-    len: usize,
-    _dim: PhantomData<V>,
-}
-
-impl<'a, P, V: Vector> NeighbourBlock<'a, P, V> {
-    /// Slot `k` (< BLOCK) holds b with r_ab given by component (`dr`) and |r_ab|².
-    #[inline(always)]
-    fn set(&mut self, k: usize, b: &'a P, dr: [f64; 3], r2: f64) {
-        let k = k % BLOCK;
-        self.p[k] = b;
-        for (d, x) in dr.iter().enumerate().take(V::NDIM) {
-            self.dr[d][k] = *x;
-        }
-        self.r2[k] = r2;
-    }
-
-    /// The neighbours of the block: (b, r_ab, |r_ab|²).
-    #[inline(always)]
-    pub fn iter(&self) -> impl Iterator<Item = (&'a P, V, f64)> + '_ {
-        (0..self.len).map(|k| {
-            let dr = V::from_slice(&[0, 1, 2].map(|d| self.dr[d][k]));
-            (self.p[k], dr, self.r2[k])
-        })
-    }
-
-    /// The neighbours two at a time, side by side: ([b, b'], r_ab in lanes, |r_ab|² in lanes).
-    /// With an odd number the last pair ends with the pad.
-    #[inline(always)]
-    pub fn pairs(&self) -> impl Iterator<Item = ([&'a P; 2], Lanes<V>, F64x2)> + '_ {
-        (0..self.len.div_ceil(2)).map(|k| {
-            // 2k + 1 ≤ len ≤ BLOCK, and len < BLOCK when odd: `% BLOCK` only drops bounds checks
-            let (i, j) = ((2 * k) % BLOCK, (2 * k + 1) % BLOCK);
-            let two = |x: &[f64; BLOCK]| F64x2::new(x[i], x[j]);
-            (
-                [self.p[i], self.p[j]],
-                Lanes::from_components(self.dr.each_ref().map(two)),
-                two(&self.r2),
-            )
-        })
-    }
-}
-
-/// The near lists' skin, a fraction of the support radius: [`Neighbours::blocks_listing`] lists
-/// the candidates within (1 + NEAR_SKIN)·support·max(h_a, h_b), which hold every neighbour as
-/// long as no particle has moved more than NEAR_SKIN·support·h/2 (see [`still_near`]).
+/// The near lists' skin, a fraction of the support radius: [`NearLists`] hold the candidates
+/// within (1 + NEAR_SKIN)·support·max(h_a, h_b), hence every neighbour as long as no particle
+/// has moved more than NEAR_SKIN·support·h/2 (see [`still_near`]).
 pub const NEAR_SKIN: f64 = 0.05;
 
 impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
-    /// Candidate `j` of the lists.
-    #[inline(always)]
-    fn candidate(&self, j: u32) -> &'a P {
-        // SAFETY: the candidates come from `VerletLists`, whose indices are all below `points`,
-        // and `new` checked that `particles` holds that many.
-        unsafe { self.particles.get_unchecked(j as usize) }
-    }
-
-    /// Call `f` with the neighbours of each run of [`BLOCK`] candidates, in candidate order (the
-    /// same neighbours, test and order as the iterator). Candidates are tested two at a time
-    /// (two lanes); each is written to the block and the write position advances only for a
-    /// neighbour, so the test is not a branch: the pair sums run over the block without the
-    /// mispredictions of a filtered loop.
-    ///
-    /// With `EQUAL_H` the caller promises that every candidate that can pass the test has the
-    /// smoothing length of this particle (see [`equal_smoothing_lengths`]), so the test is
-    /// |r_ab|² < (support·h_a)², the same result without reading h_b.
-    ///
-    /// An odd number of neighbours in a block is followed by `pad` at r_ab = (h_a, 0, 0), for
-    /// [`NeighbourBlock::pairs`]: a pad that adds nothing to the sums (a weightless copy of the
-    /// particle, say) leaves them unchanged.
-    #[inline(always)]
-    pub fn blocks<'b, const EQUAL_H: bool>(
-        self,
-        pad: &'b P,
-        f: impl FnMut(&NeighbourBlock<'b, P, V>),
-    ) where
-        'a: 'b,
-    {
-        self.sweep::<EQUAL_H, false>(pad, &mut Vec::new(), f);
-    }
-
-    /// [`Neighbours::blocks`], and on the way the near list of the particle appended to `near`:
-    /// its candidates within (1 + [`NEAR_SKIN`])·support·max(h_a, h_b), in candidate order.
-    #[inline(always)]
-    pub fn blocks_listing<'b, const EQUAL_H: bool>(
-        self,
-        pad: &'b P,
-        near: &mut Vec<u32>,
-        f: impl FnMut(&NeighbourBlock<'b, P, V>),
-    ) where
-        'a: 'b,
-    {
-        self.sweep::<EQUAL_H, true>(pad, near, f);
-    }
-
-    /// The blocks, and with `LIST` the near list appended to `near`.
-    #[inline(always)]
-    fn sweep<'b, const EQUAL_H: bool, const LIST: bool>(
-        self,
-        pad: &'b P,
-        near: &mut Vec<u32>,
-        mut f: impl FnMut(&NeighbourBlock<'b, P, V>),
-    ) where
-        'a: 'b,
-    {
-        let mut block = NeighbourBlock {
-            p: [pad; BLOCK],
-            dr: [[0.0; BLOCK]; 3],
-            r2: [0.0; BLOCK],
-            len: 0,
-            _dim: PhantomData,
-        };
-        let (ra, ha) = (Lanes::splat(self.r), F64x2::splat(self.h));
-        let (support2, reach2_a) = (
-            F64x2::splat(self.support2),
-            F64x2::splat(self.support2 * self.h * self.h),
-        );
-        let near_factor = F64x2::splat((1.0 + NEAR_SKIN) * (1.0 + NEAR_SKIN));
-        let pad_dr = [self.h, 0.0, 0.0];
-        let candidates = self.candidates.as_slice();
-        let mut runs = |slots: &mut [u32], listed: &mut usize| {
-            for run in candidates.chunks(BLOCK) {
-                // Candidates j[0], j[1] (lane k kept only where `keep[k]`) are written to the
-                // next free slots, and a slot is kept only for a neighbour. `len` ≤ candidates
-                // seen < BLOCK, so the `% BLOCK` of `set` changes nothing but lets the compiler
-                // drop the bounds checks.
-                let mut len = 0;
-                in_pairs(run, |j, keep| {
-                    let b = j.map(|j| self.candidate(*j));
-                    let dr = ra - Lanes::new(b[0].position(), b[1].position());
-                    let r2 = dr.dot(dr);
-                    let reach2 = if EQUAL_H {
-                        reach2_a
-                    } else {
-                        let hb = F64x2::new(b[0].smoothing_length(), b[1].smoothing_length());
-                        let h = hb.larger(ha);
-                        support2 * h * h
-                    };
-                    if LIST {
-                        let close = r2.lanes_below(reach2 * near_factor);
-                        for k in 0..2 {
-                            slots[*listed] = *j[k];
-                            *listed += usize::from(close[k] && keep[k]);
-                        }
-                    }
-                    let neighbour = r2.lanes_below(reach2);
-                    let (x, r2) = ([0, 1, 2].map(|d| dr.component(d).lanes()), r2.lanes());
-                    for k in 0..2 {
-                        block.set(len, b[k], x.map(|x| x[k]), r2[k]);
-                        len += usize::from(neighbour[k] && keep[k]);
-                    }
-                });
-                if len % 2 == 1 {
-                    block.set(len, pad, pad_dr, self.h * self.h);
-                }
-                block.len = len;
-                f(&block);
-            }
-        };
-        if LIST {
-            append_kept(near, candidates.len(), runs);
-        } else {
-            runs(&mut [], &mut 0);
-        }
-    }
-
     /// Call `f` with every candidate, unfiltered, two at a time side by side: ([b, b'], r_ab in
     /// lanes, |r_ab|² in lanes), in candidate order, an odd count completed by `pad` at
-    /// r_ab = (h_a, 0, 0). For lists whose candidates beyond the support add exactly nothing
-    /// (the near lists, in sums of terms proportional to ∇W).
+    /// r_ab = (h_a, 0, 0) (a pad that adds nothing to the sums, a weightless copy of the
+    /// particle say, leaves them unchanged). For lists whose candidates beyond the support add
+    /// exactly nothing: the [`NearLists`], in sums of terms proportional to ∇W, which vanishes
+    /// there. No test, so no branch and no misprediction in the pair loops.
     #[inline(always)]
     pub fn candidate_pairs<'b>(self, pad: &'b P, mut f: impl FnMut([&'b P; 2], Lanes<V>, F64x2))
     where
         'a: 'b,
     {
+        // SAFETY: the candidates come from `VerletLists`, whose indices are all below `points`,
+        // and `new` checked that `particles` holds that many.
+        let candidate = |j: u32| unsafe { self.particles.get_unchecked(j as usize) };
         let pad_dr = V::from_slice(&[self.h, 0.0, 0.0]);
         in_pairs(self.candidates.as_slice(), |j, keep| {
-            let b0 = self.candidate(*j[0]);
+            let b0 = candidate(*j[0]);
             let (b1, dr1) = if keep[1] {
-                let b1 = self.candidate(*j[1]);
+                let b1 = candidate(*j[1]);
                 (b1, self.r - b1.position())
             } else {
                 (pad, pad_dr)
@@ -580,7 +408,85 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     }
 }
 
-/// Whether near lists built (by [`Neighbours::blocks_listing`]) over the points `then` still hold
+/// A position and a smoothing length.
+#[derive(Copy, Clone, Debug, Default)]
+struct Point<V> {
+    r: V,
+    h: f64,
+}
+
+impl<V: Vector> Located<V> for Point<V> {
+    fn position(&self) -> V {
+        self.r
+    }
+    fn smoothing_length(&self) -> f64 {
+        self.h
+    }
+}
+
+/// Near lists, a second, thin level of Verlet lists: for each particle, its candidates in the
+/// [`VerletLists`] within (1 + [`NEAR_SKIN`])·support·max(h_a, h_b), in candidate order, and the
+/// points they were built from. About 1.1 candidates per neighbour instead of the Verlet lists'
+/// 1.5, so the pair sums run through them unfiltered ([`Neighbours::candidate_pairs`]) while
+/// they [`hold`](NearLists::hold), and they are rebuilt, from the Verlet lists, when they do not.
+#[derive(Clone, Debug, Default)]
+pub struct NearLists<V: Vector> {
+    lists: VerletLists,
+    built_from: Vec<Point<V>>,
+}
+
+impl<V: Vector> NearLists<V> {
+    /// Build the near lists of the first `n` of `points` from `verlet`, lists over `points`
+    /// that hold every neighbour within `support`·max(h_a, h_b) plus the near skin.
+    pub fn build<P: Located<V> + Sync>(
+        &mut self,
+        verlet: &VerletLists,
+        points: &[P],
+        n: usize,
+        support: f64,
+    ) {
+        let near2 = F64x2::splat(((1.0 + NEAR_SKIN) * support).powi(2));
+        self.lists.fill(verlet.points, &mut vec![(); n], |i, list| {
+            let a = &points[i];
+            let (ra, ha) = (
+                Lanes::splat(a.position()),
+                F64x2::splat(a.smoothing_length()),
+            );
+            let candidates = verlet.of(i);
+            append_kept(list, candidates.len(), |slots, kept| {
+                in_pairs(candidates, |j, keep| {
+                    let b = j.map(|j| &points[*j as usize]);
+                    let dr = ra - Lanes::new(b[0].position(), b[1].position());
+                    let hb = F64x2::new(b[0].smoothing_length(), b[1].smoothing_length());
+                    let h = hb.larger(ha);
+                    let close = dr.dot(dr).lanes_below(near2 * h * h);
+                    for k in 0..2 {
+                        slots[*kept] = *j[k];
+                        *kept += usize::from(close[k] && keep[k]);
+                    }
+                })
+            });
+        });
+        self.built_from.clear();
+        self.built_from.extend(points.iter().map(|p| Point {
+            r: p.position(),
+            h: p.smoothing_length(),
+        }));
+    }
+
+    /// Whether the lists still hold every neighbour of `points` ([`still_near`] from the points
+    /// they were built from).
+    pub fn hold<P: Located<V> + Sync>(&self, points: &[P], support: f64) -> bool {
+        still_near(&self.built_from, points, support)
+    }
+
+    /// The lists.
+    pub fn lists(&self) -> &VerletLists {
+        &self.lists
+    }
+}
+
+/// Whether near lists built over the points `then` still hold
 /// every neighbour of the points `now`: the same number of points, each with the same h, and
 /// none that moved further than NEAR_SKIN·`support`·h/2 (then no pair came closer by more than
 /// the near skin, which is at least NEAR_SKIN·support·(h_a + h_b)/2). Points at infinity in both
@@ -601,9 +507,9 @@ where
         })
 }
 
-/// Whether every point with a finite position has the same smoothing length, so that
-/// [`Neighbours::blocks`] may skip reading h_b (`EQUAL_H`). Points at infinity (those packed out of
-/// a sum) never pass the neighbour test, so their h does not count.
+/// Whether every point with a finite position has the same smoothing length, so that a pair sum
+/// may skip reading h_b (`EQUAL_H`). Points at infinity (those packed out of a sum) are never
+/// neighbours nor in the near lists, so their h does not count.
 pub fn equal_smoothing_lengths<P: Located<V> + Sync, V: Vector>(points: &[P]) -> bool {
     use rayon::prelude::*;
     let finite_h = |p: &P| p.position().is_finite().then(|| p.smoothing_length());

@@ -1,11 +1,13 @@
-//! The near lists: the midpoint force sweep lists each particle's candidates within the near
-//! skin of the support, and the end sums run over them unfiltered while no particle has moved
-//! more than half the skin, otherwise over the Verlet lists. Both must give the same sums.
+//! The near lists: each particle's Verlet candidates within the near skin of the support, which
+//! the pair sums run through unfiltered while no particle has moved more than half the skin
+//! since they were built. Sums over reused lists equal those over lists rebuilt every sweep.
 
 use glam::DVec2;
 use sphdem_core::kernel::{KernelShape, Wendland};
 use sphdem_core::lanes::PairVector;
-use sphdem_core::neighbours::{still_near, CellGrid, Neighbours, VerletLists, BLOCK, NEAR_SKIN};
+use sphdem_core::neighbours::{
+    still_near, CellGrid, NearLists, Neighbours, VerletLists, NEAR_SKIN,
+};
 use sphdem_core::prelude::*;
 use sphdem_core::sph::pair_state::EndState;
 use sphdem_core::sph::viscosity::Monaghan;
@@ -52,42 +54,29 @@ fn neighbours<'a>(
 }
 
 #[test]
-fn blocks_listing_lists_the_candidates_within_the_near_skin_and_blocks_as_before() {
+fn near_lists_are_the_verlet_candidates_within_the_near_skin_in_order() {
     let (states, lists) = scattered(0.07);
-    let (mut listed, mut beyond_support, mut longest) = (0, 0, 0);
+    let mut near = NearLists::default();
+    near.build(&lists, &states, states.len(), 2.0);
+    let (mut listed, mut longest, mut beyond_support) = (0, 0, 0);
     for (i, a) in states.iter().enumerate() {
-        let pad = a.weightless();
-        let (mut plain, mut with_list) = (Vec::new(), Vec::new());
-        neighbours(&lists, &states, i).blocks::<false>(&pad, |block| {
-            plain.extend(block.iter().map(|(b, dr, r2)| (b.r, dr, r2)));
-        });
-        let mut near = vec![7u32]; // appended to, not overwritten
-        neighbours(&lists, &states, i).blocks_listing::<false>(&pad, &mut near, |block| {
-            with_list.extend(block.iter().map(|(b, dr, r2)| (b.r, dr, r2)));
-        });
-        assert_eq!(plain, with_list, "particle {i}: the same blocks");
-        assert_eq!(near[0], 7);
-        // the candidates within (1 + NEAR_SKIN)·2·max(h_a, h_b), in candidate order
+        let within = |j: &u32, skin: f64| {
+            let b = &states[*j as usize];
+            (a.r - b.r).length() < (1.0 + skin) * 2.0 * a.h.max(b.h)
+        };
         let expected: Vec<u32> = lists
             .of(i)
             .iter()
             .copied()
-            .filter(|&j| {
-                let b = &states[j as usize];
-                let reach = (1.0 + NEAR_SKIN) * 2.0 * a.h.max(b.h);
-                (a.r - b.r).length() < reach
-            })
+            .filter(|j| within(j, NEAR_SKIN))
             .collect();
-        assert_eq!(near[1..], expected[..], "particle {i}");
+        assert_eq!(near.lists().of(i), &expected[..], "particle {i}");
         listed += expected.len();
+        beyond_support += expected.iter().filter(|j| !within(j, 0.0)).count();
         longest = longest.max(lists.of(i).len());
-        beyond_support += expected.len() - plain.len();
     }
     assert!(listed > 20 * states.len(), "{listed} listed");
-    assert!(
-        longest > BLOCK,
-        "candidates span several blocks ({longest})"
-    );
+    assert!(longest > 40, "long lists ({longest})");
     assert!(
         beyond_support > 0,
         "some listed candidates are beyond the support"
@@ -160,7 +149,7 @@ impl Scheme for Shifted {
 }
 
 /// Translates every particle by `by` before each end: a symmetry of the periodic box, but a
-/// move further than half the near skin, so the end sums fall back to the Verlet lists.
+/// move further than half the near skin, so the near lists are rebuilt for every end sum.
 struct Translate {
     by: DVec2,
 }
@@ -173,7 +162,7 @@ impl CustomSim<DVec2> for Translate {
 }
 
 #[test]
-fn end_sums_over_the_near_lists_equal_those_over_the_verlet_lists() {
+fn sums_over_reused_near_lists_equal_those_over_rebuilt_ones() {
     let n = 20;
     let mut jitter = uniform(5);
     let mut speed = uniform(6);

@@ -1,10 +1,8 @@
 //! The cell-grid neighbour search finds exactly the pairs a brute-force periodic search finds,
-//! and the block sweeps of the SPH sums see exactly the neighbours the iterator yields, one or two
-//! at a time.
+//! and the near lists the SPH sums run through hold exactly those of them in the sums, in order.
 
 use glam::DVec2;
-use sphdem_core::lanes::PairVector;
-use sphdem_core::neighbours::{equal_smoothing_lengths, BLOCK};
+use sphdem_core::neighbours::{equal_smoothing_lengths, NearLists, NEAR_SKIN};
 use sphdem_core::prelude::*;
 use sphdem_core::sph::pair_state::EndState;
 
@@ -69,46 +67,6 @@ fn cell_grid_matches_brute_force_with_periodic_images() {
     }
 }
 
-/// For each local particle, the (r_b, r_ab, |r_ab|²) of the neighbours its blocks hold.
-type Found = Vec<Vec<(DVec2, DVec2, f64)>>;
-
-/// The neighbours the block sweep over the packed `EndState`s of `data` finds, and the number of
-/// blocks with an odd number of neighbours. Checks on the way that the blocks read two at a time
-/// (as the sums read them) hold the same neighbours in the same order, an odd count completed by
-/// the pad at r_ab = (h_a, 0).
-fn block_neighbours<const EQUAL_H: bool>(data: &ParticleData<DVec2>) -> (Found, usize) {
-    let mut packed = Vec::new();
-    data.pack(&mut packed, EndState::of);
-    let mut blocks = Vec::new();
-    data.gather(&packed, &mut blocks, |_, a, neighbours| {
-        let pad = a.weightless();
-        let (mut found, mut odd) = (Vec::new(), 0);
-        neighbours.blocks::<EQUAL_H>(&pad, |block| {
-            let single: Vec<_> = block.iter().collect();
-            let paired: Vec<_> = block
-                .pairs()
-                .flat_map(|(b, dr, r2)| {
-                    let (x, y, r2) = (dr.component(0).lanes(), dr.component(1).lanes(), r2.lanes());
-                    [0, 1].map(|k| (b[k], DVec2::new(x[k], y[k]), r2[k]))
-                })
-                .collect();
-            assert_eq!(paired.len(), single.len().next_multiple_of(2));
-            for (p, s) in paired.iter().zip(&single) {
-                assert!(std::ptr::eq(p.0, s.0) && (p.1, p.2) == (s.1, s.2));
-            }
-            if let Some(&(b, dr, r2)) = paired.get(single.len()) {
-                odd += 1;
-                assert!(std::ptr::eq(b, &pad), "the last of an odd block is the pad");
-                assert_eq!((dr, r2), (DVec2::new(a.h, 0.0), a.h * a.h));
-            }
-            found.extend(single.iter().map(|(b, dr, r2)| (b.r, *dr, *r2)));
-        });
-        (found, odd)
-    });
-    let odd = blocks.iter().map(|b| b.1).sum();
-    (blocks.into_iter().map(|b| b.0).collect(), odd)
-}
-
 /// Whether the packed `EndState`s of `data` have one smoothing length.
 fn one_h(data: &ParticleData<DVec2>) -> bool {
     let mut packed = Vec::new();
@@ -117,51 +75,59 @@ fn one_h(data: &ParticleData<DVec2>) -> bool {
 }
 
 #[test]
-fn blocks_hold_the_iterators_neighbours_in_order_and_skip_particles_outside_the_sums() {
+fn near_lists_hold_the_iterators_neighbours_in_order_and_skip_particles_outside_the_sums() {
     let data = scattered(0.06, 2.0 / 3.0, 7);
-    let (blocks, odd) = block_neighbours::<false>(&data);
-    assert!(odd > 0, "some blocks have an odd number of neighbours");
+    let mut packed = Vec::new();
+    data.pack(&mut packed, EndState::of);
+    let mut near = NearLists::default();
+    near.build(data.lists(), &packed, data.locals().len(), 2.0);
     let (mut longest, mut dem_skipped) = (0, 0);
-    for (i, got) in blocks.iter().enumerate() {
+    for (i, a) in data.locals().iter().enumerate() {
         // the iterator over the particles themselves, without the DEM ones; a DEM particle
         // itself is at infinity in the packed array, so it has no neighbours there
-        let in_sums = if_sph_or_sph_boundary(&data.locals()[i]);
-        let expected: Vec<_> = data
+        let in_sums = if_sph_or_sph_boundary(a);
+        let expected: Vec<usize> = data
             .neighbours(i)
             .filter(|n| in_sums && if_sph_or_sph_boundary(n.p))
+            .map(|n| n.index)
             .collect();
         if in_sums {
             dem_skipped += data.neighbours(i).count() - expected.len();
         }
-        longest = longest.max(expected.len());
-        assert_eq!(got.len(), expected.len(), "particle {i}");
-        for (g, e) in got.iter().zip(&expected) {
-            assert_eq!((g.0, g.1), (e.p.r, e.dr), "particle {i}: order or r_ab");
+        let listed: Vec<usize> = near.lists().of(i).iter().map(|&j| j as usize).collect();
+        // the neighbours, in order, among the listed
+        let in_order: Vec<usize> = listed
+            .iter()
+            .copied()
+            .filter(|j| expected.contains(j))
+            .collect();
+        assert_eq!(in_order, expected, "particle {i}");
+        for &j in &listed {
+            let b = &data.all()[j];
             assert!(
-                (g.2.sqrt() - e.r).abs() <= 1e-15 * e.r,
-                "particle {i}: |r_ab|"
+                in_sums && if_sph_or_sph_boundary(b),
+                "particle {i} lists {j}"
+            );
+            let reach = (1.0 + NEAR_SKIN) * 2.0 * a.h.max(b.h);
+            assert!(
+                (a.r - b.r).length() < reach * (1.0 + 1e-12),
+                "particle {i}: {j}"
             );
         }
+        longest = longest.max(listed.len());
     }
-    assert!(
-        longest > BLOCK,
-        "neighbours span several blocks ({longest})"
-    );
+    assert!(longest > 30, "long lists ({longest})");
     assert!(dem_skipped > 0, "DEM particles were among the candidates");
 }
 
 #[test]
-fn with_one_smoothing_length_the_equal_h_test_finds_the_same_neighbours() {
+fn equal_smoothing_lengths_ignore_particles_outside_the_sums() {
     // the DEM particles' h = 2h0 does not count: they are packed at infinity
-    let uniform = scattered(0.06, 0.0, 7);
-    assert!(one_h(&uniform), "one h among the particles in the sums");
-    assert!(!one_h(&scattered(0.06, 2.0 / 3.0, 7)), "scattered h");
-    let (general, equal) = (
-        block_neighbours::<false>(&uniform).0,
-        block_neighbours::<true>(&uniform).0,
+    assert!(
+        one_h(&scattered(0.06, 0.0, 7)),
+        "one h among the particles in the sums"
     );
-    assert!(general.iter().map(Vec::len).sum::<usize>() > 10 * general.len());
-    assert_eq!(general, equal);
+    assert!(!one_h(&scattered(0.06, 2.0 / 3.0, 7)), "scattered h");
 }
 
 #[test]
