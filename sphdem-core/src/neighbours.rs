@@ -379,6 +379,36 @@ impl<'a, P: Located<V>, V: Vector> Iterator for Neighbours<'a, P, V> {
 pub const NEAR_SKIN: f64 = 0.05;
 
 impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
+    /// Candidate `j` of the lists.
+    #[inline(always)]
+    fn candidate(&self, j: u32) -> &'a P {
+        // SAFETY: the candidates come from `VerletLists`, whose indices are all below `points`,
+        // and `new` checked that `particles` holds that many.
+        unsafe { self.particles.get_unchecked(j as usize) }
+    }
+
+    /// Append to `list` the candidates within (1 + [`NEAR_SKIN`])·support·max(h_a, h_b), in
+    /// candidate order, testing two at a time (two lanes), without a branch.
+    #[inline(always)]
+    fn list_near(self, list: &mut Vec<u32>) {
+        let (ra, ha) = (Lanes::splat(self.r), F64x2::splat(self.h));
+        let near2 = F64x2::splat(self.support2 * (1.0 + NEAR_SKIN) * (1.0 + NEAR_SKIN));
+        let candidates = self.candidates.as_slice();
+        append_kept(list, candidates.len(), |slots, kept| {
+            in_pairs(candidates, |j, keep| {
+                let b = [self.candidate(*j[0]), self.candidate(*j[1])];
+                let dr = ra - Lanes::new(b[0].position(), b[1].position());
+                let hb = F64x2::new(b[0].smoothing_length(), b[1].smoothing_length());
+                let h = hb.larger(ha);
+                let close = dr.dot(dr).lanes_below(near2 * h * h);
+                for k in 0..2 {
+                    slots[*kept] = *j[k];
+                    *kept += usize::from(close[k] && keep[k]);
+                }
+            })
+        });
+    }
+
     /// Call `f` with every candidate, unfiltered, two at a time side by side: ([b, b'], r_ab in
     /// lanes, |r_ab|² in lanes), in candidate order, an odd count completed by `pad` at
     /// r_ab = (h_a, 0, 0) (a pad that adds nothing to the sums, a weightless copy of the
@@ -390,14 +420,11 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     where
         'a: 'b,
     {
-        // SAFETY: the candidates come from `VerletLists`, whose indices are all below `points`,
-        // and `new` checked that `particles` holds that many.
-        let candidate = |j: u32| unsafe { self.particles.get_unchecked(j as usize) };
         let pad_dr = V::from_slice(&[self.h, 0.0, 0.0]);
         in_pairs(self.candidates.as_slice(), |j, keep| {
-            let b0 = candidate(*j[0]);
+            let b0 = self.candidate(*j[0]);
             let (b1, dr1) = if keep[1] {
-                let b1 = candidate(*j[1]);
+                let b1 = self.candidate(*j[1]);
                 (b1, self.r - b1.position())
             } else {
                 (pad, pad_dr)
@@ -445,27 +472,10 @@ impl<V: Vector> NearLists<V> {
         n: usize,
         support: f64,
     ) {
-        let near2 = F64x2::splat(((1.0 + NEAR_SKIN) * support).powi(2));
         self.lists.fill(verlet.points, &mut vec![(); n], |i, list| {
             let a = &points[i];
-            let (ra, ha) = (
-                Lanes::splat(a.position()),
-                F64x2::splat(a.smoothing_length()),
-            );
-            let candidates = verlet.of(i);
-            append_kept(list, candidates.len(), |slots, kept| {
-                in_pairs(candidates, |j, keep| {
-                    let b = j.map(|j| &points[*j as usize]);
-                    let dr = ra - Lanes::new(b[0].position(), b[1].position());
-                    let hb = F64x2::new(b[0].smoothing_length(), b[1].smoothing_length());
-                    let h = hb.larger(ha);
-                    let close = dr.dot(dr).lanes_below(near2 * h * h);
-                    for k in 0..2 {
-                        slots[*kept] = *j[k];
-                        *kept += usize::from(close[k] && keep[k]);
-                    }
-                })
-            });
+            let (r, h) = (a.position(), a.smoothing_length());
+            Neighbours::new(verlet, i, points, r, h, support).list_near(list);
         });
         self.built_from.clear();
         self.built_from.extend(points.iter().map(|p| Point {
