@@ -298,7 +298,7 @@ impl<S: Scheme> Simulation<S> {
     /// same pairs in the same order).
     fn hold_near_lists<P: Located<S::V> + Sync>(&mut self, states: &[P]) {
         let support = <S::Kernel as KernelShape>::SUPPORT;
-        let hold = self.near.hold(states, support);
+        let hold = self.near.hold(self.data.lists(), states, support);
         if self.data.halo().min_all(if hold { 1.0 } else { 0.0 }) < 1.0 {
             let t0 = Instant::now();
             let n = self.data.locals().len();

@@ -204,6 +204,8 @@ pub struct VerletLists {
     pieces: Vec<Vec<u32>>,
     /// The number of points the lists index: every index is below it.
     points: usize,
+    /// How many times the lists have been built.
+    builds: u64,
 }
 
 /// Call `f` with the items two at a time, for a test on two lanes: ([x, y], [true, true]), and
@@ -219,10 +221,9 @@ fn in_pairs<T>(items: &[T], mut f: impl FnMut([&T; 2], [bool; 2])) {
     }
 }
 
-/// Append `items[k]` to `list` for each k where `keep(k)` holds, in order, without a branch:
-/// `write(slots, kept)` is called with the next free slots (one more than the items, for the
-/// ignored lane of [`in_pairs`]) and must store every item it sees at `slots[*kept]`, advancing
-/// `kept` only for the kept ones.
+/// Append the kept ones of `n` items to `list`, in order, without a branch: `write(slots, kept)`
+/// is called with n + 1 free slots (one more, for the ignored lane of [`in_pairs`]) and must store
+/// every item it sees at `slots[*kept]`, advancing `kept` only for the kept ones.
 #[inline(always)]
 fn append_kept(list: &mut Vec<u32>, n: usize, write: impl FnOnce(&mut [u32], &mut usize)) {
     let base = list.len();
@@ -264,6 +265,7 @@ impl VerletLists {
                 }
             });
         self.points = points;
+        self.builds += 1;
     }
 
     /// Build the lists of the first `n` points from the filled `grid`: all entries within
@@ -443,9 +445,11 @@ struct Point<V> {
 }
 
 impl<V: Vector> Located<V> for Point<V> {
+    #[inline(always)]
     fn position(&self) -> V {
         self.r
     }
+    #[inline(always)]
     fn smoothing_length(&self) -> f64 {
         self.h
     }
@@ -460,6 +464,8 @@ impl<V: Vector> Located<V> for Point<V> {
 pub struct NearLists<V: Vector> {
     lists: VerletLists,
     built_from: Vec<Point<V>>,
+    /// The build of the Verlet lists they come from.
+    verlet_build: u64,
 }
 
 impl<V: Vector> NearLists<V> {
@@ -477,6 +483,7 @@ impl<V: Vector> NearLists<V> {
             let (r, h) = (a.position(), a.smoothing_length());
             Neighbours::new(verlet, i, points, r, h, support).list_near(list);
         });
+        self.verlet_build = verlet.builds;
         self.built_from.clear();
         self.built_from.extend(points.iter().map(|p| Point {
             r: p.position(),
@@ -485,9 +492,17 @@ impl<V: Vector> NearLists<V> {
     }
 
     /// Whether the lists still hold every neighbour of `points` ([`still_near`] from the points
-    /// they were built from).
-    pub fn hold<P: Located<V> + Sync>(&self, points: &[P], support: f64) -> bool {
-        still_near(&self.built_from, points, support)
+    /// they were built from) and come from this build of `verlet`. Lists built before a rebuild
+    /// of the Verlet lists are not reused even where they would hold, so that the lists, and
+    /// every sum over them, depend only on the positions at the last rebuild and since: a run
+    /// restarted from a file continues bit for bit.
+    pub fn hold<P: Located<V> + Sync>(
+        &self,
+        verlet: &VerletLists,
+        points: &[P],
+        support: f64,
+    ) -> bool {
+        self.verlet_build == verlet.builds && still_near(&self.built_from, points, support)
     }
 
     /// The lists.

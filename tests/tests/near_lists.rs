@@ -139,6 +139,25 @@ fn near_lists_hold_until_a_point_moves_half_the_skin() {
     assert!(!still_near(&then, &lost, support), "a NaN position");
 }
 
+#[test]
+fn near_lists_are_not_reused_across_a_verlet_rebuild() {
+    let (states, mut lists) = scattered(0.04);
+    let mut near = NearLists::default();
+    assert!(!near.hold(&lists, &states, 2.0), "never built");
+    near.build(&lists, &states, states.len(), 2.0);
+    assert!(near.hold(&lists, &states, 2.0));
+    // the Verlet lists rebuilt at the same positions: the near lists are rebuilt too, so that
+    // they depend only on the positions since the last rebuild (exact restarts)
+    let radius = 2.4 * 1.5 * 0.04;
+    let mut grid = CellGrid::default();
+    grid.reshape(DVec2::ZERO, DVec2::ONE, radius);
+    grid.fill(states.len(), |i| (states[i].r, states[i].h));
+    lists.build(&grid, states.len(), |i| states[i].r, radius);
+    assert!(!near.hold(&lists, &states, 2.0));
+    near.build(&lists, &states, states.len(), 2.0);
+    assert!(near.hold(&lists, &states, 2.0));
+}
+
 struct Shifted;
 impl Scheme for Shifted {
     type V = DVec2;
