@@ -3,6 +3,7 @@
 
 use sphdem_core::params::Params;
 use sphdem_core::particle::Particle;
+use sphdem_core::random::unit_deviate;
 use sphdem_core::sph::eos::prb_for_sound_speed;
 use sphdem_core::vector::Vector;
 
@@ -55,4 +56,14 @@ pub fn lattice<V: Vector>(
             Particle::sph(i as u64 + 1, r, velocity(r), 1000.0, mass, hfac * psep)
         })
         .collect()
+}
+
+/// A reproducible stream of uniform numbers in [0, 1), different for each `seed`: the
+/// [`unit_deviate`]s of the keys seed·2³² + 1, + 2, ...
+pub fn uniform(seed: u64) -> impl FnMut() -> f64 {
+    let mut key = seed << 32;
+    move || {
+        key += 1;
+        0.5 * (unit_deviate(key) + 1.0)
+    }
 }

@@ -5,7 +5,7 @@ use glam::{DVec2, DVec3};
 use sphdem_core::kernel::{CubicSpline, Wendland};
 use sphdem_core::prelude::*;
 use sphdem_core::sph::viscosity::{Monaghan, Morris};
-use sphdem_tests::{lattice, periodic_box};
+use sphdem_tests::{lattice, periodic_box, uniform};
 
 struct Wendland2d;
 impl Scheme for Wendland2d {
@@ -23,16 +23,13 @@ impl Scheme for Cubic3d {
     const ANTICLUMPING: bool = false;
 }
 
-/// Reproducible random vectors with components in [−0.5, 0.5) (a 64-bit LCG from `seed`).
+/// Reproducible random vectors with components in [−0.5, 0.5) (from [`uniform`]`(seed)`).
 fn random_vectors<V: Vector>(seed: u64) -> impl FnMut() -> V {
-    let mut s = seed;
+    let mut rnd = uniform(seed);
     move || {
         let mut v = V::ZERO;
         for d in 0..V::NDIM {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            v.set(d, (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5);
+            v.set(d, rnd() - 0.5);
         }
         v
     }

@@ -11,18 +11,7 @@ use sphdem_core::neighbours::{
 use sphdem_core::prelude::*;
 use sphdem_core::sph::pair_state::EndState;
 use sphdem_core::sph::viscosity::Monaghan;
-use sphdem_tests::{lattice, periodic_box};
-
-/// Reproducible numbers in [0, 1) (a 64-bit LCG from `seed`).
-fn uniform(seed: u64) -> impl FnMut() -> f64 {
-    let mut s = seed;
-    move || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+use sphdem_tests::{lattice, periodic_box, uniform};
 
 /// 300 scattered states in the unit square with h in [h0, 1.5 h0), and their Verlet lists
 /// (support 2 plus a skin of 20 %), built as the particle container builds them.

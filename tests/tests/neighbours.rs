@@ -5,6 +5,7 @@ use glam::DVec2;
 use sphdem_core::neighbours::{equal_smoothing_lengths, NearLists, NEAR_SKIN};
 use sphdem_core::prelude::*;
 use sphdem_core::sph::pair_state::EndState;
+use sphdem_tests::uniform;
 
 /// 400 scattered particles with h between h0 and (1 + `spread`)h0 in a periodic 1 × 0.7 box;
 /// every `dem_every`-th one (if any) is a DEM particle, with h = 2h0.
@@ -17,13 +18,7 @@ fn scattered(h0: f64, spread: f64, dem_every: u64) -> ParticleData<DVec2> {
         dens_drop: [0.0; 3],
     };
     // scattered points with a reproducible pseudo-random sequence and varying h
-    let mut s = 12345u64;
-    let mut rnd = || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rnd = uniform(12345);
     let ps: Vec<_> = (0..400)
         .map(|i| {
             let r = DVec2::new(rnd(), 0.7 * rnd());
