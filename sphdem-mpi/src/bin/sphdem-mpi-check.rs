@@ -10,10 +10,15 @@
 //!   reach their owners; scattered sums add in another order);
 //! - migration loses and duplicates nothing: after moving every particle by a displacement of up
 //!   to 0.3 sub-domain widths, the particle count and the sum and sum of squares of the tags over
-//!   all ranks are unchanged, and every particle lies in its rank's sub-domain.
+//!   all ranks are unchanged, and every particle lies in its rank's sub-domain;
+//! - a blow-up stops every rank together: when one particle's velocity turns NaN in a step of a
+//!   periodic SPH run, every rank returns from that step with an error, the rank owning the
+//!   particle with the blow-up error naming its tag and every other rank with
+//!   [`SimError::OtherRank`], all at the same step, and none hangs.
 //!
 //! Prints one line per case on rank 0 and exits with status 1 on any mismatch.
 
+use sphdem_core::error::SimError;
 use sphdem_core::globals::Globals;
 use sphdem_core::halo::{Boundaries, SerialHalo};
 use sphdem_core::kernel::{CubicSpline, Normalised};
@@ -178,6 +183,106 @@ where
     ))
 }
 
+/// A periodic 2D SPH box (Wendland, Monaghan) in which the particle `POISONED` gets a NaN
+/// velocity before the end of step 3; returns what failed.
+fn blow_up(world: &mpi::topology::SimpleCommunicator) -> Result<String, String> {
+    use glam::DVec2;
+    use mpi::traits::Communicator;
+    use sphdem_core::hooks::CustomSim;
+    use sphdem_core::integrator::Simulation;
+    use sphdem_core::kernel::Wendland;
+    use sphdem_core::params::Params;
+    use sphdem_core::scheme::Scheme;
+    use sphdem_core::sph::eos::prb_for_sound_speed;
+    use sphdem_core::sph::viscosity::Monaghan;
+
+    struct Fluid;
+    impl Scheme for Fluid {
+        type V = DVec2;
+        type Kernel = Wendland;
+        type Viscosity = Monaghan;
+        const ANTICLUMPING: bool = false;
+    }
+    const POISONED: u64 = 300;
+    struct Poison;
+    impl CustomSim<DVec2> for Poison {
+        fn before_end(&mut self, data: &mut ParticleData<DVec2>) {
+            if data.globals.step == 3 {
+                for p in data.locals_mut().iter_mut().filter(|p| p.tag == POISONED) {
+                    p.v.x = f64::NAN;
+                }
+            }
+        }
+    }
+
+    let n = 24;
+    let psep = 1.0 / n as f64;
+    let params = Params {
+        ndim: 2,
+        rmin: [0.0; 3],
+        rmax: [1.0; 3],
+        periodic: [true; 3],
+        ghost: [0; 6],
+        dens_drop: [0.0; 3],
+        gamma: 7.0,
+        prb: prb_for_sound_speed(10.0, 1000.0, 1000.0, 7.0),
+        refd: 1000.0,
+        dens: 1000.0,
+        spsound: 10.0,
+        viscosity: 0.01,
+        hfac: 2.0,
+        psep,
+        cfl: 0.6,
+        shifting: 0.0,
+        maxtime: 1.0,
+        damptime: 0.0,
+        outstep: 10,
+        restart_every_n_steps: 10,
+    };
+    let split = choose_split(world.size() as usize, &[1.0, 1.0], &[true, true]);
+    let rank = world.rank() as usize;
+    let mine: Vec<Particle<DVec2>> = (1..=(n * n) as u64)
+        .map(|tag| {
+            let k = tag - 1;
+            let cell = DVec2::new((k % n as u64) as f64, (k / n as u64) as f64);
+            let jitter = DVec2::new(unit_deviate(2 * tag), unit_deviate(2 * tag + 1));
+            let r = (cell + DVec2::splat(0.5) + jitter * 0.1) * psep;
+            let v = DVec2::new(-r.y, r.x) - DVec2::new(-0.5, 0.5);
+            Particle::sph(tag, r, v, 1000.0, 1000.0 * psep * psep, 2.0 * psep)
+        })
+        .filter(|p| owner(&[0.0; 2], &[1.0; 2], &split, &p.r.to_xyz()[..2]) == rank)
+        .collect();
+    let halo = mpi_halo(world.duplicate(), params.boundaries::<DVec2>(), &split);
+    let mut sim = Simulation::<Fluid>::new(mine, params, Globals::default(), Box::new(halo))
+        .map_err(|e| e.to_string())?;
+    let stopped = (0..10).find_map(|_| sim.step(&mut Poison).err());
+    let step = sim.globals().step as f64;
+    let owns = sim.data.locals().iter().any(|p| p.tag == POISONED);
+    let right = match &stopped {
+        Some(SimError::BlowUp { tag, .. }) => owns && *tag == POISONED,
+        Some(SimError::OtherRank) => !owns,
+        _ => false,
+    };
+    // collective again: every rank returned from the same step
+    let halo = sim.data.halo();
+    let wrong = [f64::from(u8::from(!right))];
+    let mut total = wrong;
+    halo.sum_all(&mut total);
+    let (first, last) = (halo.min_all(step), -halo.min_all(-step));
+    if total[0] > 0.0 || first != last {
+        return Err(format!(
+            "a NaN velocity stopped {} rank(s) wrongly (rank 0 returned {stopped:?}), at steps \
+             {first} to {last}",
+            total[0]
+        ));
+    }
+    Ok(format!(
+        "a NaN velocity in step {first} of a periodic SPH run stopped all {} ranks at that step, \
+         its owner naming particle {POISONED}",
+        world.size()
+    ))
+}
+
 fn main() {
     use mpi::traits::Communicator;
     let Some((universe, _)) = mpi::initialize_with_threading(mpi::Threading::Funneled) else {
@@ -188,6 +293,7 @@ fn main() {
     let results = [
         check::<glam::DVec2>(&world, 40),
         check::<glam::DVec3>(&world, 14),
+        blow_up(&world),
     ];
     let mut failed = false;
     for r in results {
