@@ -390,9 +390,11 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     }
 
     /// Append to `list` the candidates within (1 + [`NEAR_SKIN`])·support·max(h_a, h_b), in
-    /// candidate order, testing two at a time (two lanes), without a branch.
+    /// candidate order, testing two at a time (two lanes), without a branch. With `EQUAL_H`
+    /// every candidate that can pass has h_b = h_a (see [`equal_smoothing_lengths`]), so h_b is
+    /// not read.
     #[inline(always)]
-    fn list_near(self, list: &mut Vec<u32>) {
+    fn list_near<const EQUAL_H: bool>(self, list: &mut Vec<u32>) {
         let (ra, ha) = (Lanes::splat(self.r), F64x2::splat(self.h));
         let near2 = F64x2::splat(self.support2 * (1.0 + NEAR_SKIN) * (1.0 + NEAR_SKIN));
         let candidates = self.candidates.as_slice();
@@ -400,8 +402,11 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
             in_pairs(candidates, |j, keep| {
                 let b = [self.candidate(*j[0]), self.candidate(*j[1])];
                 let dr = ra - Lanes::new(b[0].position(), b[1].position());
-                let hb = F64x2::new(b[0].smoothing_length(), b[1].smoothing_length());
-                let h = hb.larger(ha);
+                let h = if EQUAL_H {
+                    ha
+                } else {
+                    F64x2::new(b[0].smoothing_length(), b[1].smoothing_length()).larger(ha)
+                };
                 let close = dr.dot(dr).lanes_below(near2 * h * h);
                 for k in 0..2 {
                     slots[*kept] = *j[k];
@@ -478,10 +483,16 @@ impl<V: Vector> NearLists<V> {
         n: usize,
         support: f64,
     ) {
+        let equal_h = equal_smoothing_lengths(points);
         self.lists.fill(verlet.points, &mut vec![(); n], |i, list| {
             let a = &points[i];
             let (r, h) = (a.position(), a.smoothing_length());
-            Neighbours::new(verlet, i, points, r, h, support).list_near(list);
+            let neighbours = Neighbours::new(verlet, i, points, r, h, support);
+            if equal_h {
+                neighbours.list_near::<true>(list);
+            } else {
+                neighbours.list_near::<false>(list);
+            }
         });
         self.verlet_build = verlet.builds;
         self.built_from.clear();

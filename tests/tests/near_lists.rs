@@ -6,32 +6,36 @@ use glam::DVec2;
 use sphdem_core::kernel::{KernelShape, Wendland};
 use sphdem_core::lanes::PairVector;
 use sphdem_core::neighbours::{
-    still_near, CellGrid, NearLists, Neighbours, VerletLists, NEAR_SKIN,
+    equal_smoothing_lengths, still_near, CellGrid, NearLists, Neighbours, VerletLists, NEAR_SKIN,
 };
 use sphdem_core::prelude::*;
 use sphdem_core::sph::pair_state::EndState;
 use sphdem_core::sph::viscosity::Monaghan;
 use sphdem_tests::{lattice, periodic_box, uniform};
 
-/// 300 scattered states in the unit square with h in [h0, 1.5 h0), and their Verlet lists
-/// (support 2 plus a skin of 20 %), built as the particle container builds them.
-fn scattered(h0: f64) -> (Vec<EndState<DVec2>>, VerletLists) {
+/// 300 scattered states in the unit square with h in [h0, (1 + `spread`)h0), and their Verlet
+/// lists (support 2 plus a skin of 20 %), built as the particle container builds them.
+fn scattered(h0: f64, spread: f64) -> (Vec<EndState<DVec2>>, VerletLists) {
     let mut rnd = uniform(99);
     let states: Vec<EndState<DVec2>> = (0..300)
         .map(|_| EndState {
             r: DVec2::new(rnd(), rnd()),
-            h: h0 * (1.0 + 0.5 * rnd()),
+            h: h0 * (1.0 + spread * rnd()),
             mass: 1.0,
             ..Default::default()
         })
         .collect();
-    let radius = 2.4 * 1.5 * h0;
+    let mut lists = VerletLists::default();
+    verlet(&mut lists, &states, 2.4 * (1.0 + spread) * h0);
+    (states, lists)
+}
+
+/// Build `lists` over `states` with the list radius `radius`.
+fn verlet(lists: &mut VerletLists, states: &[EndState<DVec2>], radius: f64) {
     let mut grid = CellGrid::default();
     grid.reshape(DVec2::ZERO, DVec2::ONE, radius);
     grid.fill(states.len(), |i| (states[i].r, states[i].h));
-    let mut lists = VerletLists::default();
     lists.build(&grid, states.len(), |i| states[i].r, radius);
-    (states, lists)
 }
 
 fn neighbours<'a>(
@@ -44,37 +48,45 @@ fn neighbours<'a>(
 
 #[test]
 fn near_lists_are_the_verlet_candidates_within_the_near_skin_in_order() {
-    let (states, lists) = scattered(0.07);
-    let mut near = NearLists::default();
-    near.build(&lists, &states, states.len(), 2.0);
-    let (mut listed, mut longest, mut beyond_support) = (0, 0, 0);
-    for (i, a) in states.iter().enumerate() {
-        let within = |j: &u32, skin: f64| {
-            let b = &states[*j as usize];
-            (a.r - b.r).length() < (1.0 + skin) * 2.0 * a.h.max(b.h)
-        };
-        let expected: Vec<u32> = lists
-            .of(i)
-            .iter()
-            .copied()
-            .filter(|j| within(j, NEAR_SKIN))
-            .collect();
-        assert_eq!(near.lists().of(i), &expected[..], "particle {i}");
-        listed += expected.len();
-        beyond_support += expected.iter().filter(|j| !within(j, 0.0)).count();
-        longest = longest.max(lists.of(i).len());
+    // one h (the build then skips reading h_b) and scattered h
+    for spread in [0.0, 0.5] {
+        let (states, lists) = scattered(0.07, spread);
+        assert_eq!(equal_smoothing_lengths(&states), spread == 0.0);
+        let mut near = NearLists::default();
+        near.build(&lists, &states, states.len(), 2.0);
+        let (mut listed, mut longest, mut beyond_support) = (0, 0, 0);
+        for (i, a) in states.iter().enumerate() {
+            let within = |j: &u32, skin: f64| {
+                let b = &states[*j as usize];
+                (a.r - b.r).length() < (1.0 + skin) * 2.0 * a.h.max(b.h)
+            };
+            let expected: Vec<u32> = lists
+                .of(i)
+                .iter()
+                .copied()
+                .filter(|j| within(j, NEAR_SKIN))
+                .collect();
+            assert_eq!(
+                near.lists().of(i),
+                &expected[..],
+                "spread {spread}, particle {i}"
+            );
+            listed += expected.len();
+            beyond_support += expected.iter().filter(|j| !within(j, 0.0)).count();
+            longest = longest.max(lists.of(i).len());
+        }
+        assert!(listed > 15 * states.len(), "{listed} listed");
+        assert!(longest > 40, "long lists ({longest})");
+        assert!(
+            beyond_support > 0,
+            "some listed candidates are beyond the support"
+        );
     }
-    assert!(listed > 20 * states.len(), "{listed} listed");
-    assert!(longest > 40, "long lists ({longest})");
-    assert!(
-        beyond_support > 0,
-        "some listed candidates are beyond the support"
-    );
 }
 
 #[test]
 fn candidate_pairs_yield_every_candidate_in_order_and_pad_an_odd_count() {
-    let (states, lists) = scattered(0.04);
+    let (states, lists) = scattered(0.04, 0.5);
     let mut odd = 0;
     for (i, a) in states.iter().enumerate() {
         let pad = a.weightless();
@@ -104,7 +116,7 @@ fn candidate_pairs_yield_every_candidate_in_order_and_pad_an_odd_count() {
 
 #[test]
 fn near_lists_hold_until_a_point_moves_half_the_skin() {
-    let (then, _) = scattered(0.04);
+    let (then, _) = scattered(0.04, 0.5);
     let support = 2.0;
     let moved = |k: usize, by: f64| {
         let mut now = then.clone();
@@ -130,18 +142,14 @@ fn near_lists_hold_until_a_point_moves_half_the_skin() {
 
 #[test]
 fn near_lists_are_not_reused_across_a_verlet_rebuild() {
-    let (states, mut lists) = scattered(0.04);
+    let (states, mut lists) = scattered(0.04, 0.5);
     let mut near = NearLists::default();
     assert!(!near.hold(&lists, &states, 2.0), "never built");
     near.build(&lists, &states, states.len(), 2.0);
     assert!(near.hold(&lists, &states, 2.0));
     // the Verlet lists rebuilt at the same positions: the near lists are rebuilt too, so that
     // they depend only on the positions since the last rebuild (exact restarts)
-    let radius = 2.4 * 1.5 * 0.04;
-    let mut grid = CellGrid::default();
-    grid.reshape(DVec2::ZERO, DVec2::ONE, radius);
-    grid.fill(states.len(), |i| (states[i].r, states[i].h));
-    lists.build(&grid, states.len(), |i| states[i].r, radius);
+    verlet(&mut lists, &states, 2.4 * 1.5 * 0.04);
     assert!(!near.hold(&lists, &states, 2.0));
     near.build(&lists, &states, states.len(), 2.0);
     assert!(near.hold(&lists, &states, 2.0));
