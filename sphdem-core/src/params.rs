@@ -55,6 +55,34 @@ pub struct Params {
 }
 
 impl Params {
+    /// A periodic unit box in `ndim` dimensions for `n` particles per side: water-like density
+    /// 1000, c = 10, ν = 0.01, Tait γ = 7, h = `hfac`·PSEP, CFL 0.6, shifting strength 0.5,
+    /// ten outputs over t ∈ [0, 1]. The box of the workspace's tests, benchmarks and MPI check.
+    pub fn periodic_box(ndim: usize, n: usize, hfac: f64) -> Params {
+        Params {
+            ndim,
+            rmin: [0.0; 3],
+            rmax: [1.0; 3],
+            periodic: [true; 3],
+            ghost: [0; 6],
+            dens_drop: [0.0; 3],
+            gamma: 7.0,
+            prb: crate::sph::eos::prb_for_sound_speed(10.0, 1000.0, 1000.0, 7.0),
+            refd: 1000.0,
+            dens: 1000.0,
+            spsound: 10.0,
+            viscosity: 0.01,
+            hfac,
+            psep: 1.0 / n as f64,
+            cfl: 0.6,
+            shifting: 0.5,
+            maxtime: 1.0,
+            damptime: 0.0,
+            outstep: 10,
+            restart_every_n_steps: 10,
+        }
+    }
+
     /// The global box and its faces.
     pub fn boundaries<V: Vector>(&self) -> Boundaries<V> {
         Boundaries {

@@ -7,7 +7,7 @@ use glam::{DVec2, DVec3};
 use sphdem_core::kernel::{CubicSpline, Wendland};
 use sphdem_core::prelude::*;
 use sphdem_core::sph::viscosity::{Monaghan, Morris};
-use sphdem_tests::{lattice, periodic_box};
+use sphdem_tests::lattice;
 
 struct Bench2d;
 impl Scheme for Bench2d {
@@ -41,7 +41,7 @@ fn case<V: Vector>(n: usize, hfac: f64) -> (Vec<Particle<V>>, Params) {
             v
         },
     );
-    (ps, periodic_box(V::NDIM, n, hfac))
+    (ps, Params::periodic_box(V::NDIM, n, hfac))
 }
 
 fn bench_scheme<S: Scheme>(c: &mut Criterion, name: &str, sizes: &[usize], hfac: f64) {

@@ -1,40 +1,11 @@
 //! Shared pieces of the workspace's integration tests (`tests/tests`) and benchmarks
-//! (`tests/benches`): a periodic box and a particle lattice.
+//! (`tests/benches`): a particle lattice and a reproducible uniform stream.
 
-use sphdem_core::params::Params;
 use sphdem_core::particle::Particle;
 use sphdem_core::random::unit_deviate;
-use sphdem_core::sph::eos::prb_for_sound_speed;
 use sphdem_core::vector::Vector;
 
-/// A periodic unit box in `ndim` dimensions for `n` particles per side: water-like density
-/// 1000, c = 10, ν = 0.01, Tait γ = 7, h = `hfac`·PSEP, shifting strength 0.5.
-pub fn periodic_box(ndim: usize, n: usize, hfac: f64) -> Params {
-    Params {
-        ndim,
-        rmin: [0.0; 3],
-        rmax: [1.0; 3],
-        periodic: [true; 3],
-        ghost: [0; 6],
-        dens_drop: [0.0; 3],
-        gamma: 7.0,
-        prb: prb_for_sound_speed(10.0, 1000.0, 1000.0, 7.0),
-        refd: 1000.0,
-        dens: 1000.0,
-        spsound: 10.0,
-        viscosity: 0.01,
-        hfac,
-        psep: 1.0 / n as f64,
-        cfl: 0.6,
-        shifting: 0.5,
-        maxtime: 1.0,
-        damptime: 0.0,
-        outstep: 10,
-        restart_every_n_steps: 10,
-    }
-}
-
-/// n^d fluid particles on the lattice of [`periodic_box`], particle i displaced by `jitter(i)`
+/// n^d fluid particles on the lattice of [`Params::periodic_box`](sphdem_core::params::Params::periodic_box), particle i displaced by `jitter(i)`
 /// (in units of PSEP) and given the velocity `velocity(r)`.
 pub fn lattice<V: Vector>(
     n: usize,

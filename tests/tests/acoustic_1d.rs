@@ -5,7 +5,7 @@
 use sphdem_core::kernel::CubicSpline;
 use sphdem_core::prelude::*;
 use sphdem_core::sph::viscosity::Morris;
-use sphdem_tests::{lattice, periodic_box};
+use sphdem_tests::lattice;
 use std::f64::consts::PI;
 
 struct Acoustic;
@@ -33,7 +33,7 @@ fn standing_wave_oscillates_at_the_sound_speed() {
     // 200 particles per wavelength, h = 2 PSEP; with h = 1.5 PSEP the cubic spline's lattice sums
     // are 1.5 % off and the wave runs 1.5 % slow (a deviation of 6 % after one period)
     let (n, hfac) = (200, 2.0);
-    let mut params = periodic_box(1, n, hfac);
+    let mut params = Params::periodic_box(1, n, hfac);
     params.viscosity = 1e-5;
     params.shifting = 0.0;
     let c = params.spsound;

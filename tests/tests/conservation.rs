@@ -5,7 +5,7 @@ use glam::{DVec2, DVec3};
 use sphdem_core::kernel::{CubicSpline, Wendland};
 use sphdem_core::prelude::*;
 use sphdem_core::sph::viscosity::{Monaghan, Morris};
-use sphdem_tests::{lattice, periodic_box, uniform};
+use sphdem_tests::{lattice, uniform};
 
 struct Wendland2d;
 impl Scheme for Wendland2d {
@@ -41,7 +41,7 @@ fn case<V: Vector>(n: usize) -> (Vec<Particle<V>>, Params) {
     let mut jitter = random_vectors::<V>(7);
     let mut velocity = random_vectors::<V>(11);
     let ps = lattice(n, 1.5, |_| jitter() * 0.2, |_| velocity() * 0.5);
-    let mut params = periodic_box(V::NDIM, n, 1.5);
+    let mut params = Params::periodic_box(V::NDIM, n, 1.5);
     params.shifting = 0.0;
     (ps, params)
 }

@@ -11,7 +11,7 @@ use sphdem_core::neighbours::{
 use sphdem_core::prelude::*;
 use sphdem_core::sph::pair_state::EndState;
 use sphdem_core::sph::viscosity::Monaghan;
-use sphdem_tests::{lattice, periodic_box, uniform};
+use sphdem_tests::{lattice, uniform};
 
 /// 300 scattered states in the unit square with h in [h0, (1 + `spread`)h0), and their Verlet
 /// lists (support 2 plus a skin of 20 %), built as the particle container builds them.
@@ -189,7 +189,7 @@ fn sums_over_reused_near_lists_equal_those_over_rebuilt_ones() {
         |_| DVec2::new(speed() - 0.5, speed() - 0.5),
     );
     ps.sort_by_key(|p| p.tag);
-    let params = periodic_box(2, n, 2.0);
+    let params = Params::periodic_box(2, n, 2.0);
     let h = params.hfac * params.psep;
     let simulation = |ps| {
         let halo = SerialHalo::new(params.boundaries::<DVec2>());

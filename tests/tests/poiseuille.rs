@@ -9,7 +9,7 @@ use poiseuille::{exact_velocity, Case, Channel, Hooks};
 use sphdem_core::kernel::Wendland;
 use sphdem_core::prelude::*;
 use sphdem_core::sph::viscosity::Morris;
-use sphdem_tests::{lattice, periodic_box};
+use sphdem_tests::lattice;
 
 struct Channel3d;
 impl Scheme for Channel3d {
@@ -65,7 +65,7 @@ fn start_up_profile_matches_series_solution_2d() {
 fn start_up_profile_matches_series_solution_3d() {
     // 16 particles across, periodic along x and z with length 0.25
     let (n, width) = (16, 0.25);
-    let mut params = periodic_box(3, n, 1.5);
+    let mut params = Params::periodic_box(3, n, 1.5);
     params.periodic = [true, false, true];
     params.ghost = [0, 0, 2, 2, 0, 0];
     params.viscosity = VISCOSITY;

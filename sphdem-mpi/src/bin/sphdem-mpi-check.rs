@@ -193,7 +193,6 @@ fn blow_up(world: &mpi::topology::SimpleCommunicator) -> Result<String, String> 
     use sphdem_core::kernel::Wendland;
     use sphdem_core::params::Params;
     use sphdem_core::scheme::Scheme;
-    use sphdem_core::sph::eos::prb_for_sound_speed;
     use sphdem_core::sph::viscosity::Monaghan;
 
     struct Fluid;
@@ -216,29 +215,11 @@ fn blow_up(world: &mpi::topology::SimpleCommunicator) -> Result<String, String> 
     }
 
     let n = 24;
-    let psep = 1.0 / n as f64;
     let params = Params {
-        ndim: 2,
-        rmin: [0.0; 3],
-        rmax: [1.0; 3],
-        periodic: [true; 3],
-        ghost: [0; 6],
-        dens_drop: [0.0; 3],
-        gamma: 7.0,
-        prb: prb_for_sound_speed(10.0, 1000.0, 1000.0, 7.0),
-        refd: 1000.0,
-        dens: 1000.0,
-        spsound: 10.0,
-        viscosity: 0.01,
-        hfac: 2.0,
-        psep,
-        cfl: 0.6,
         shifting: 0.0,
-        maxtime: 1.0,
-        damptime: 0.0,
-        outstep: 10,
-        restart_every_n_steps: 10,
+        ..Params::periodic_box(2, n, 2.0)
     };
+    let psep = params.psep;
     let split = choose_split(world.size() as usize, &[1.0, 1.0], &[true, true]);
     let rank = world.rank() as usize;
     let mine: Vec<Particle<DVec2>> = (1..=(n * n) as u64)
