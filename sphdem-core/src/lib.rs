@@ -10,6 +10,7 @@
 //! It is not: file input/output (`sphdem-io`), MPI (`sphdem-mpi`), or a command-line program.
 
 pub mod data;
+pub mod dem;
 pub mod diagnostics;
 pub mod error;
 pub mod globals;
