@@ -8,31 +8,33 @@ use crate::globals::Globals;
 use crate::halo::Halo;
 use crate::neighbours::{CellGrid, Located, Neighbours, VerletLists};
 use crate::particle::Particle;
+use crate::species::Species;
 use crate::vector::Vector;
 use rayon::prelude::*;
 use std::time::Instant;
 
-/// All particles of this rank, their neighbour structure and the global variables.
-pub struct ParticleData<V: Vector> {
-    particles: Vec<Particle<V>>,
+/// All particles of one species on this rank (the fluid by default), their neighbour structure
+/// and the global variables.
+pub struct ParticleData<V: Vector, P: Species<V> = Particle<V>> {
+    particles: Vec<P>,
     n_local: usize,
     grid: CellGrid<V>,
     lists: VerletLists,
     r_build: Vec<V>,
     skin: f64,
-    scratch: Vec<Particle<V>>,
+    scratch: Vec<P>,
     support: f64,
-    halo: Box<dyn Halo<V>>,
+    halo: Box<dyn Halo<V, P>>,
     /// The global variables (time, step, dt, ...), passed to every user closure.
     pub globals: Globals,
 }
 
-impl<V: Vector> ParticleData<V> {
+impl<V: Vector, P: Species<V>> ParticleData<V, P> {
     /// A container for `particles` (all local), a kernel support radius (in units of h) and a halo.
     pub fn new(
-        particles: Vec<Particle<V>>,
+        particles: Vec<P>,
         support: f64,
-        halo: Box<dyn Halo<V>>,
+        halo: Box<dyn Halo<V, P>>,
         globals: Globals,
     ) -> Self {
         let n_local = particles.len();
@@ -51,24 +53,24 @@ impl<V: Vector> ParticleData<V> {
     }
 
     /// The particles this rank owns.
-    pub fn locals(&self) -> &[Particle<V>] {
+    pub fn locals(&self) -> &[P] {
         &self.particles[..self.n_local]
     }
 
     /// The particles this rank owns, mutably. Ghosts are refreshed at the next rebuild or
     /// [`ParticleData::sync_ghosts`].
-    pub fn locals_mut(&mut self) -> &mut [Particle<V>] {
+    pub fn locals_mut(&mut self) -> &mut [P] {
         &mut self.particles[..self.n_local]
     }
 
     /// Owned particles followed by ghosts (what neighbour indices refer to).
-    pub fn all(&self) -> &[Particle<V>] {
+    pub fn all(&self) -> &[P] {
         &self.particles
     }
 
     /// Owned particles followed by ghosts, mutably: for scatter-style loops that leave
     /// contributions in ghosts, to be summed back with [`ParticleData::reverse_sum`].
-    pub fn all_mut(&mut self) -> &mut [Particle<V>] {
+    pub fn all_mut(&mut self) -> &mut [P] {
         &mut self.particles
     }
 
@@ -107,7 +109,7 @@ impl<V: Vector> ParticleData<V> {
     ///     assert!((p.dens - 1000.0).abs() < 10.0, "{}", p.dens); // the gathered value, to 1 %
     /// }
     /// ```
-    pub fn reverse_sum(&mut self, add: impl Fn(&mut Particle<V>, &Particle<V>) + Sync) {
+    pub fn reverse_sum(&mut self, add: impl Fn(&mut P, &P) + Sync) {
         let t0 = Instant::now();
         self.halo.reverse_sum(&mut self.particles, &add);
         self.halo.sync_ghosts(&mut self.particles);
@@ -115,7 +117,7 @@ impl<V: Vector> ParticleData<V> {
     }
 
     /// The halo.
-    pub fn halo(&self) -> &dyn Halo<V> {
+    pub fn halo(&self) -> &dyn Halo<V, P> {
         self.halo.as_ref()
     }
 
@@ -128,14 +130,21 @@ impl<V: Vector> ParticleData<V> {
     /// The neighbours of local particle `i`: every particle (ghosts included) within the kernel
     /// support, `SUPPORT`·max(h_a, h_b).
     #[inline(always)]
-    pub fn neighbours(&self, i: usize) -> Neighbours<'_, Particle<V>, V> {
+    pub fn neighbours(&self, i: usize) -> Neighbours<'_, P, V> {
         let p = &self.particles[i];
-        Neighbours::new(&self.lists, i, &self.particles, p.r, p.h, self.support)
+        Neighbours::new(
+            &self.lists,
+            i,
+            &self.particles,
+            p.position(),
+            p.smoothing_length(),
+            self.support,
+        )
     }
 
     /// Replace the local particles (e.g. to insert or delete some in a hook); takes effect at once
     /// and the neighbour structure is rebuilt.
-    pub fn set_locals(&mut self, particles: Vec<Particle<V>>) -> Result<(), SimError> {
+    pub fn set_locals(&mut self, particles: Vec<P>) -> Result<(), SimError> {
         self.particles = particles;
         self.n_local = self.particles.len();
         self.rebuild()
@@ -163,8 +172,8 @@ impl<V: Vector> ParticleData<V> {
     /// ```
     pub fn traverse<F, If>(&mut self, f: F, filter: If)
     where
-        F: Fn(&mut Particle<V>, &Globals) + Sync,
-        If: Fn(&Particle<V>) -> bool + Sync,
+        F: Fn(&mut P, &Globals) + Sync,
+        If: Fn(&P) -> bool + Sync,
     {
         let g = &self.globals;
         self.particles[..self.n_local]
@@ -209,8 +218,8 @@ impl<V: Vector> ParticleData<V> {
     /// ```
     pub fn neighbours_group<F, If>(&mut self, f: F, filter: If)
     where
-        F: Fn(&mut Particle<V>, Neighbours<'_, Particle<V>, V>, &Globals) + Sync,
-        If: Fn(&Particle<V>) -> bool + Sync,
+        F: Fn(&mut P, Neighbours<'_, P, V>, &Globals) + Sync,
+        If: Fn(&P) -> bool + Sync,
     {
         let mut out = std::mem::take(&mut self.scratch);
         out.clear();
@@ -229,10 +238,10 @@ impl<V: Vector> ParticleData<V> {
     /// Fill `packed` with `pack(p)` for every particle, ghosts included, in the order neighbour
     /// indices refer to: the compact neighbour state a pair sweep over [`ParticleData::gather`]
     /// reads (see [`crate::sph::pair_state`]). Allocates only when the number of particles grows.
-    pub fn pack<P, F>(&self, packed: &mut Vec<P>, pack: F)
+    pub fn pack<Q, F>(&self, packed: &mut Vec<Q>, pack: F)
     where
-        P: Send,
-        F: Fn(&Particle<V>) -> P + Sync + Send,
+        Q: Send,
+        F: Fn(&P) -> Q + Sync + Send,
     {
         packed.clear();
         packed.par_extend(self.particles.par_iter().map(pack));
@@ -242,26 +251,26 @@ impl<V: Vector> ParticleData<V> {
     /// where a = `packed[i]` and the neighbours are entries of `packed`: either [`ParticleData::all`]
     /// or an array filled by [`ParticleData::pack`]. The building block of the SPH sums: reads
     /// everything, writes only `out`.
-    pub fn gather<P, T, F>(&self, packed: &[P], out: &mut Vec<T>, f: F)
+    pub fn gather<Q, T, F>(&self, packed: &[Q], out: &mut Vec<T>, f: F)
     where
-        P: Located<V> + Sync,
+        Q: Located<V> + Sync,
         T: Send,
-        F: Fn(usize, &P, Neighbours<'_, P, V>) -> T + Sync,
+        F: Fn(usize, &Q, Neighbours<'_, Q, V>) -> T + Sync,
     {
         self.gather_in(&self.lists, packed, out, f);
     }
 
     /// [`ParticleData::gather`] over the candidates of `lists` (built over the same points).
-    pub(crate) fn gather_in<P, T, F>(
+    pub(crate) fn gather_in<Q, T, F>(
         &self,
         lists: &VerletLists,
-        packed: &[P],
+        packed: &[Q],
         out: &mut Vec<T>,
         f: F,
     ) where
-        P: Located<V> + Sync,
+        Q: Located<V> + Sync,
         T: Send,
-        F: Fn(usize, &P, Neighbours<'_, P, V>) -> T + Sync,
+        F: Fn(usize, &Q, Neighbours<'_, Q, V>) -> T + Sync,
     {
         out.clear();
         out.par_extend(
@@ -274,12 +283,12 @@ impl<V: Vector> ParticleData<V> {
 
     /// The neighbours of packed entry `i` among its candidates in `lists`.
     #[inline(always)]
-    fn neighbours_in<'a, P: Located<V>>(
+    fn neighbours_in<'a, Q: Located<V>>(
         &self,
         lists: &'a VerletLists,
-        packed: &'a [P],
+        packed: &'a [Q],
         i: usize,
-    ) -> Neighbours<'a, P, V> {
+    ) -> Neighbours<'a, Q, V> {
         assert_eq!(
             packed.len(),
             self.particles.len(),
@@ -300,7 +309,7 @@ impl<V: Vector> ParticleData<V> {
     /// equation of state, which then need no ghost synchronisation).
     pub fn for_each_all<F>(&mut self, f: F)
     where
-        F: Fn(&mut Particle<V>) + Sync + Send,
+        F: Fn(&mut P) + Sync + Send,
     {
         self.particles.par_iter_mut().for_each(f);
     }
@@ -313,20 +322,16 @@ impl<V: Vector> ParticleData<V> {
     /// The first local particle whose state is NaN or infinite, as a blow-up error. Collective:
     /// when another rank found one, this rank stops too, with [`SimError::OtherRank`].
     pub fn check_finite(&self) -> Result<(), SimError> {
-        let bad = self.particles[..self.n_local].par_iter().find_first(|p| {
-            !(p.r.is_finite() && p.v.is_finite() && p.f.is_finite() && p.dens.is_finite())
-                || p.dens <= 0.0
-        });
+        let bad = self.particles[..self.n_local]
+            .par_iter()
+            .find_map_first(|p| p.unsound().map(|what| (p.tag(), what)));
         let local = match bad {
             None => Ok(()),
-            Some(p) => Err(SimError::BlowUp {
+            Some((tag, what)) => Err(SimError::BlowUp {
                 step: self.globals.step,
                 time: self.globals.time,
-                tag: p.tag,
-                what: format!(
-                    "has a non-finite or non-positive state (r = {:?}, v = {:?}, dens = {:e})",
-                    p.r, p.v, p.dens
-                ),
+                tag,
+                what,
             }),
         };
         self.halo.agree(local)
@@ -351,7 +356,7 @@ impl<V: Vector> ParticleData<V> {
             .par_iter()
             .zip(self.r_build.par_iter())
             .map(|(p, r0)| {
-                let d2 = (p.r - *r0).norm2();
+                let d2 = (p.position() - *r0).norm2();
                 if d2.is_nan() {
                     f64::INFINITY
                 } else {
@@ -393,7 +398,7 @@ impl<V: Vector> ParticleData<V> {
         let hmax_local = self
             .particles
             .iter()
-            .map(|p| p.h)
+            .map(|p| p.smoothing_length())
             .fold(f64::MIN_POSITIVE, f64::max);
         let hmax = -self.halo.min_all(-hmax_local);
         self.skin = 0.2 * self.support * hmax;
@@ -422,8 +427,9 @@ impl<V: Vector> ParticleData<V> {
 
         // sort the locals by cell, then by tag
         let ps = &self.particles;
-        self.grid.fill(ps.len(), |i| (ps[i].r, ps[i].h));
-        self.grid.sort_within_cells(|i| ps[i as usize].tag);
+        self.grid
+            .fill(ps.len(), |i| (ps[i].position(), ps[i].smoothing_length()));
+        self.grid.sort_within_cells(|i| ps[i as usize].tag());
         self.scratch.clear();
         self.scratch.extend(
             self.grid
@@ -437,14 +443,16 @@ impl<V: Vector> ParticleData<V> {
         self.halo.make_ghosts(&mut self.particles, reach);
         self.globals.timers.halo += t0.elapsed().as_secs_f64();
         let ps = &self.particles;
-        self.grid.fill(ps.len(), |i| (ps[i].r, ps[i].h));
+        self.grid
+            .fill(ps.len(), |i| (ps[i].position(), ps[i].smoothing_length()));
         // the grid's cells are global, so with a canonical order within each cell every
         // neighbour list, and every sum over it, runs in the same order on any decomposition
         self.grid.sort_within_cells(|i| canonical(&ps[i as usize]));
         self.lists
-            .build(&self.grid, self.n_local, |i| ps[i].r, reach);
+            .build(&self.grid, self.n_local, |i| ps[i].position(), reach);
         self.r_build.clear();
-        self.r_build.extend(ps[..self.n_local].iter().map(|p| p.r));
+        self.r_build
+            .extend(ps[..self.n_local].iter().map(|p| p.position()));
         Ok(())
     }
 }
@@ -454,17 +462,6 @@ impl<V: Vector> ParticleData<V> {
 /// every sum adds the same terms in the same order on any number of threads and ranks, and the
 /// results are bit-identical whatever the decomposition.
 #[inline(always)]
-fn canonical<V: Vector>(p: &Particle<V>) -> (u64, [u64; 3]) {
-    (p.tag, p.r.to_xyz().map(f64::to_bits))
-}
-
-impl<V: Vector> Located<V> for Particle<V> {
-    #[inline(always)]
-    fn position(&self) -> V {
-        self.r
-    }
-    #[inline(always)]
-    fn smoothing_length(&self) -> f64 {
-        self.h
-    }
+fn canonical<V: Vector, P: Species<V>>(p: &P) -> (u64, [u64; 3]) {
+    (p.tag(), p.position().to_xyz().map(f64::to_bits))
 }

@@ -1,5 +1,8 @@
 //! The particle of the seed (`Cparticle`, original-behaviour.md section 1) and its kinds.
 
+use crate::declare_fields;
+use crate::neighbours::Located;
+use crate::species::Species;
 use crate::vector::Vector;
 
 /// What a particle is (the seed's `iam`). The integer values are those of the original code and
@@ -97,6 +100,57 @@ impl<V: Vector> Particle<V> {
             h,
             ..Default::default()
         }
+    }
+}
+
+declare_fields! {
+    impl[V: Vector] Fields<V> for Particle<V>;
+    density_drop_if |p| p.iam == Kind::Sph;
+    fields {
+        tag: Tag,
+        iam: Kind,
+        r: Position,
+        vhat: Velocity,
+        v: Velocity,
+        v0: Velocity,
+        f: Plain,
+        fp: Plain,
+        fv: Plain,
+        fb: Plain,
+        ff: Plain,
+        dens: Density,
+        mass: Plain,
+        h: Plain,
+        dddt: Plain,
+        press: Plain,
+        colour: Plain,
+    }
+}
+
+impl<V: Vector> Located<V> for Particle<V> {
+    #[inline(always)]
+    fn position(&self) -> V {
+        self.r
+    }
+    #[inline(always)]
+    fn smoothing_length(&self) -> f64 {
+        self.h
+    }
+}
+
+impl<V: Vector> Species<V> for Particle<V> {
+    #[inline(always)]
+    fn tag(&self) -> u64 {
+        self.tag
+    }
+    fn unsound(&self) -> Option<String> {
+        let finite = self.r.is_finite() && self.v.is_finite() && self.f.is_finite();
+        (!(finite && self.dens.is_finite() && self.dens > 0.0)).then(|| {
+            format!(
+                "has a non-finite or non-positive state (r = {:?}, v = {:?}, dens = {:e})",
+                self.r, self.v, self.dens
+            )
+        })
     }
 }
 

@@ -63,6 +63,15 @@ pub trait Vector:
         }
         out
     }
+    /// The component-wise product (a_d b_d).
+    #[inline(always)]
+    fn mul_elem(self, other: Self) -> Self {
+        let mut out = self;
+        for d in 0..Self::NDIM {
+            out.set(d, self.get(d) * other.get(d));
+        }
+        out
+    }
     /// True if every component is finite.
     fn is_finite(self) -> bool {
         (0..Self::NDIM).all(|i| self.get(i).is_finite())

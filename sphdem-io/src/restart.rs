@@ -4,62 +4,72 @@
 
 use crate::vtk::{Array, Encoding, Values, Vtu};
 use crate::IoError;
+use sphdem_core::fields::{Column, Fields, Role, Values as FieldValues};
 use sphdem_core::globals::Globals;
 use sphdem_core::params::Params;
-use sphdem_core::particle::{Kind, Particle};
+use sphdem_core::particle::Particle;
 use sphdem_core::vector::Vector;
 use std::path::Path;
 
 /// Everything a run needs to continue.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Restart<V: Vector> {
+pub struct Restart<V: Vector, P: Fields<V> = Particle<V>> {
     /// The particles of this rank.
-    pub particles: Vec<Particle<V>>,
+    pub particles: Vec<P>,
     /// The run-time constants.
     pub params: Params,
     /// Time, step, timestep, output number.
     pub globals: Globals,
     /// How many rank files (`_NN`) make up this output.
     pub pieces: u64,
+    /// Further named constants of the run (e.g. the DEM's contact parameters), as field data.
+    pub extra: Vec<(String, Vec<f64>)>,
+    /// The vector type.
+    pub _v: std::marker::PhantomData<V>,
 }
 
-type VecField<V> = (&'static str, fn(&Particle<V>) -> V, fn(&mut Particle<V>, V));
-type ScalarField<V> = (
-    &'static str,
-    fn(&Particle<V>) -> f64,
-    fn(&mut Particle<V>, f64),
-);
+impl<V: Vector, P: Fields<V>> Restart<V, P> {
+    /// A restart of `particles` with no extra constants.
+    pub fn new(particles: Vec<P>, params: Params, globals: Globals, pieces: u64) -> Self {
+        Restart {
+            particles,
+            params,
+            globals,
+            pieces,
+            extra: Vec::new(),
+            _v: std::marker::PhantomData,
+        }
+    }
 
-fn vector_fields<V: Vector>() -> [VecField<V>; 7] {
-    [
-        ("v", |p| p.v, |p, x| p.v = x),
-        ("vhat", |p| p.vhat, |p, x| p.vhat = x),
-        ("f", |p| p.f, |p, x| p.f = x),
-        ("fp", |p| p.fp, |p, x| p.fp = x),
-        ("fv", |p| p.fv, |p, x| p.fv = x),
-        ("fb", |p| p.fb, |p, x| p.fb = x),
-        ("ff", |p| p.ff, |p, x| p.ff = x),
-    ]
+    /// The extra constant `name`, if the file holds it.
+    pub fn extra(&self, name: &str) -> Option<&[f64]> {
+        self.extra
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| &v[..])
+    }
 }
 
-fn scalar_fields<V: Vector>() -> [ScalarField<V>; 6] {
-    [
-        ("dens", |p| p.dens, |p, x| p.dens = x),
-        ("dddt", |p| p.dddt, |p, x| p.dddt = x),
-        ("press", |p| p.press, |p, x| p.press = x),
-        ("h", |p| p.h, |p, x| p.h = x),
-        ("mass", |p| p.mass, |p, x| p.mass = x),
-        ("colour", |p| p.colour, |p, x| p.colour = x),
-    ]
+/// A column of particle fields as a VTK array (the same values and types).
+pub(crate) fn to_array(c: Column) -> Array {
+    let values = match c.values {
+        FieldValues::F64(v) => Values::F64(v),
+        FieldValues::U64(v) => Values::U64(v),
+        FieldValues::I32(v) => Values::I32(v),
+    };
+    Array::new(c.name, c.components, values)
 }
 
-fn xyz<V: Vector>(ps: &[Particle<V>], get: impl Fn(&Particle<V>) -> V) -> Values {
-    Values::F64(ps.iter().flat_map(|p| get(p).to_xyz()).collect())
-}
+/// The names of the field data a restart file holds besides the extra constants.
+const GLOBALS: [&str; 6] = ["TIME", "STEP", "DT", "OUTPUT", "CUSTOM", "PIECES"];
 
-/// Write a restart file.
-pub fn write_restart<V: Vector>(path: &Path, r: &Restart<V>) -> Result<(), IoError> {
-    let ps = &r.particles;
+/// Write a restart file: every declared field of every particle in Float64 (tags UInt64, kinds
+/// Int32), the positions as the VTK points, the parameters, globals and extra constants as
+/// field data.
+pub fn write_restart<V: Vector, P: Fields<V>>(
+    path: &Path,
+    r: &Restart<V, P>,
+) -> Result<(), IoError> {
     let g = &r.globals;
     let mut field: Vec<Array> = r
         .params
@@ -73,34 +83,31 @@ pub fn write_restart<V: Vector>(path: &Path, r: &Restart<V>) -> Result<(), IoErr
     field.push(Array::new("OUTPUT", 1, Values::U64(vec![g.out_step])));
     field.push(Array::new("CUSTOM", 9, Values::F64(g.custom.to_vec())));
     field.push(Array::new("PIECES", 1, Values::U64(vec![r.pieces])));
-    let mut point_data = vec![
-        Array::new("tag", 1, Values::U64(ps.iter().map(|p| p.tag).collect())),
-        Array::new(
-            "iam",
-            1,
-            Values::I32(ps.iter().map(|p| p.iam as i32).collect()),
-        ),
-    ];
-    for (name, get, _) in vector_fields::<V>() {
-        point_data.push(Array::new(name, 3, xyz(ps, get)));
+    for (name, v) in &r.extra {
+        field.push(Array::new(name, v.len(), Values::F64(v.clone())));
     }
-    for (name, get, _) in scalar_fields::<V>() {
-        point_data.push(Array::new(
-            name,
-            1,
-            Values::F64(ps.iter().map(get).collect()),
-        ));
+    let (mut points, mut point_data) = (None, Vec::new());
+    for c in P::columns(&r.particles) {
+        if c.role == Role::Position {
+            points = Some(Array {
+                name: "Points".into(),
+                ..to_array(c)
+            });
+        } else {
+            point_data.push(to_array(c));
+        }
     }
     Vtu {
         field,
-        points: Some(Array::new("Points", 3, xyz(ps, |p| p.r))),
+        points,
         point_data,
     }
     .write(path, Encoding::Raw)
 }
 
-/// Read a restart file written by [`write_restart`], checking it is complete and matches NDIM.
-pub fn read_restart<V: Vector>(path: &Path) -> Result<Restart<V>, IoError> {
+/// Read a restart file written by [`write_restart`], checking it is complete and matches NDIM
+/// and the species.
+pub fn read_restart<V: Vector, P: Fields<V>>(path: &Path) -> Result<Restart<V, P>, IoError> {
     let vtu = Vtu::read(path)?;
     let bad = |what: String| {
         IoError::new(
@@ -147,74 +154,67 @@ pub fn read_restart<V: Vector>(path: &Path) -> Result<Restart<V>, IoError> {
         custom: custom.try_into().unwrap_or([0.0; 9]),
         ..Default::default()
     };
+    let params_names: Vec<&str> = params.to_fields().iter().map(|(n, _)| *n).collect();
+    let extra = vtu
+        .field
+        .iter()
+        .filter(|a| !params_names.contains(&a.name.as_str()) && !GLOBALS.contains(&a.name.as_str()))
+        .filter_map(|a| f64s(a).map(|v| (a.name.clone(), v)))
+        .collect();
     let n = vtu.num_points();
-    let array = |name: &str, comps: usize| -> Result<Vec<f64>, IoError> {
-        let a = vtu
-            .point_array(name)
-            .ok_or_else(|| bad(format!("array {name} is missing")))?;
-        match &a.values {
-            Values::F64(v) if v.len() == n * comps => Ok(v.clone()),
-            _ => Err(bad(format!("array {name} is not Float64 with {n} tuples"))),
-        }
+    let column = |a: &Array, role: Role| {
+        let values = match &a.values {
+            Values::F64(v) => FieldValues::F64(v.clone()),
+            Values::U64(v) => FieldValues::U64(v.clone()),
+            Values::I32(v) => FieldValues::I32(v.clone()),
+            _ => return None,
+        };
+        Some(Column {
+            name: P::FIELDS
+                .iter()
+                .find(|(f, _)| *f == a.name)
+                .map(|(f, _)| *f)?,
+            role,
+            components: a.components,
+            values,
+        })
     };
-    let mut particles = vec![Particle::<V>::default(); n];
-    match vtu.points.as_ref().map(|a| &a.values) {
-        Some(Values::F64(r)) if r.len() == 3 * n => {
-            for (p, c) in particles.iter_mut().zip(r.chunks_exact(3)) {
-                p.r = V::from_slice(c);
-            }
-        }
-        _ => return Err(bad("positions are not Float64".into())),
+    let position = P::FIELDS
+        .iter()
+        .find(|(_, role)| *role == Role::Position)
+        .map(|(name, _)| *name);
+    let mut columns: Vec<Column> = vtu
+        .point_data
+        .iter()
+        .filter_map(|a| column(a, Role::Plain))
+        .collect();
+    if let (Some(name), Some(points)) = (position, &vtu.points) {
+        let renamed = Array {
+            name: name.into(),
+            ..points.clone()
+        };
+        columns.extend(column(&renamed, Role::Position));
     }
-    match vtu.point_array("tag").map(|a| &a.values) {
-        Some(Values::U64(t)) if t.len() == n => {
-            for (p, &t) in particles.iter_mut().zip(t) {
-                p.tag = t;
-            }
-        }
-        _ => return Err(bad("array tag is missing".into())),
-    }
-    match vtu.point_array("iam").map(|a| &a.values) {
-        Some(Values::I32(k)) if k.len() == n => {
-            for (p, &k) in particles.iter_mut().zip(k) {
-                p.iam = Kind::from_code(k)
-                    .ok_or_else(|| bad(format!("particle kind {k} is unknown")))?;
-            }
-        }
-        _ => return Err(bad("array iam is missing".into())),
-    }
-    for (name, _, set) in vector_fields::<V>() {
-        let a = array(name, 3)?;
-        for (p, c) in particles.iter_mut().zip(a.chunks_exact(3)) {
-            set(p, V::from_slice(c));
-        }
-    }
-    for (name, _, set) in scalar_fields::<V>() {
-        let a = array(name, 1)?;
-        for (p, &x) in particles.iter_mut().zip(&a) {
-            set(p, x);
-        }
-    }
-    for p in particles.iter_mut() {
-        p.v0 = p.v;
-    }
+    let particles = P::from_columns(&columns, n).map_err(bad)?;
     Ok(Restart {
         particles,
         params,
         globals,
         pieces: one_u64("PIECES")?,
+        extra,
+        _v: std::marker::PhantomData,
     })
 }
 
 /// Complete a restart read from rank file 0 (`first`, of output `step` of `base`) with the other
 /// rank files of the same output, however many ranks wrote it, keeping the particles for which
 /// `keep` is true: how a run on any number of ranks starts from a restart written by any other.
-pub fn add_restart_pieces<V: Vector>(
-    mut first: Restart<V>,
+pub fn add_restart_pieces<V: Vector, P: Fields<V>>(
+    mut first: Restart<V, P>,
     base: &str,
     step: u64,
-    keep: impl Fn(&Particle<V>) -> bool,
-) -> Result<Restart<V>, IoError> {
+    keep: impl Fn(&P) -> bool,
+) -> Result<Restart<V, P>, IoError> {
     let first_path = crate::naming::restart_vtu(base, step, 0);
     first.particles.retain(&keep);
     for piece in 1..first.pieces as usize {
@@ -229,7 +229,7 @@ pub fn add_restart_pieces<V: Vector>(
                 ),
             ));
         }
-        let other = read_restart::<V>(&path)?;
+        let other = read_restart::<V, P>(&path)?;
         if (other.globals.time, other.globals.step) != (first.globals.time, first.globals.step) {
             return Err(IoError::new(
                 &path,
@@ -249,7 +249,10 @@ pub fn add_restart_pieces<V: Vector>(
 }
 
 /// All particles of restart output `step` of `base`, from every rank file.
-pub fn read_restart_all<V: Vector>(base: &str, step: u64) -> Result<Restart<V>, IoError> {
-    let first = read_restart::<V>(&crate::naming::restart_vtu(base, step, 0))?;
+pub fn read_restart_all<V: Vector, P: Fields<V>>(
+    base: &str,
+    step: u64,
+) -> Result<Restart<V, P>, IoError> {
+    let first = read_restart::<V, P>(&crate::naming::restart_vtu(base, step, 0))?;
     add_restart_pieces(first, base, step, |_| true)
 }

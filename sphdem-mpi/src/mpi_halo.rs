@@ -10,8 +10,10 @@ use crate::wire;
 use mpi::collective::SystemOperation;
 use mpi::topology::SimpleCommunicator;
 use mpi::traits::*;
+use sphdem_core::fields::Fields;
 use sphdem_core::halo::{Boundaries, Face, FaceHalo, Transform, Transport};
 use sphdem_core::particle::Particle;
+use sphdem_core::species::Species;
 use sphdem_core::vector::Vector;
 
 /// Particles and reductions over MPI_COMM_WORLD. MPI is called only by the thread that owns the
@@ -35,13 +37,13 @@ impl Transport for MpiTransport {
         self.world.size() as usize
     }
 
-    fn swap<V: Vector>(
+    fn swap<V: Vector, P: Fields<V>>(
         &self,
         to: Option<usize>,
         from: Option<usize>,
         tag: i32,
-        send: &[Particle<V>],
-        out: &mut Vec<Particle<V>>,
+        send: &[P],
+        out: &mut Vec<P>,
     ) {
         let world = &self.world;
         let mut bytes = Vec::new();
@@ -79,18 +81,19 @@ impl Transport for MpiTransport {
     }
 }
 
-/// The halo of one MPI rank.
-pub type MpiHalo<V> = FaceHalo<V, MpiTransport>;
+/// The halo of one MPI rank, for the particles of species `P` (the fluid by default).
+pub type MpiHalo<V, P = Particle<V>> = FaceHalo<V, MpiTransport, P>;
 
 /// The halo of this rank of `world` in the split `split` (ranks numbered as in
 /// [`split_domain`], axis 0 fastest) of the global box `bounds`: faces between sub-domains lead to
 /// the neighbouring rank, faces on the box are periodic (to the rank across, or this rank itself
-/// when the axis is not split), mirror walls or closed.
-pub fn mpi_halo<V: Vector>(
+/// when the axis is not split), mirror walls or closed. Each species has its own halo, over its
+/// own communicator (a duplicate of the world), so the messages of two species never mix.
+pub fn mpi_halo<V: Vector, P: Species<V>>(
     world: SimpleCommunicator,
     bounds: Boundaries<V>,
     split: &[usize],
-) -> MpiHalo<V> {
+) -> MpiHalo<V, P> {
     let nd = V::NDIM;
     let rank = world.rank() as usize;
     assert_eq!(

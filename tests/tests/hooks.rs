@@ -54,8 +54,8 @@ fn filters_apply_to_outputs_only() {
         assert_eq!(y, 2.0 * x);
     }
     // the simulation itself did not see the filters
-    let ra = read_restart::<DVec2>(&naming::restart_vtu(&plain, 2, 0)).unwrap();
-    let rb = read_restart::<DVec2>(&naming::restart_vtu(&filtered, 2, 0)).unwrap();
+    let ra = read_restart::<DVec2, Particle<DVec2>>(&naming::restart_vtu(&plain, 2, 0)).unwrap();
+    let rb = read_restart::<DVec2, Particle<DVec2>>(&naming::restart_vtu(&filtered, 2, 0)).unwrap();
     assert_eq!(ra.particles, rb.particles);
 }
 
@@ -113,7 +113,7 @@ fn blow_up_names_step_time_and_tag_and_keeps_the_last_restart() {
         .unwrap();
     assert!(time > 0.015 && time < 0.02, "{msg}");
     // the restart of output 1, written before the blow-up, is intact and readable
-    let r = read_restart::<DVec2>(&naming::restart_vtu(&out, 1, 0)).unwrap();
+    let r = read_restart::<DVec2, Particle<DVec2>>(&naming::restart_vtu(&out, 1, 0)).unwrap();
     assert!(r.particles.iter().all(|p| p.v.x.is_finite()));
     assert!(r.globals.time >= 0.01 && r.globals.time < time);
     assert!(!naming::restart_vtu(&out, 2, 0).exists());

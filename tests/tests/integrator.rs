@@ -84,7 +84,9 @@ fn time_and_step_overrides_replace_the_restart_values() {
         "{}",
         report.time
     );
-    let first = read_restart::<DVec2>(&naming::restart_vtu(&out, report.last_output, 0)).unwrap();
+    let first =
+        read_restart::<DVec2, Particle<DVec2>>(&naming::restart_vtu(&out, report.last_output, 0))
+            .unwrap();
     assert!(first.globals.step > 1000);
 }
 

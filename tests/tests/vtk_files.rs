@@ -71,8 +71,11 @@ fn outputs_and_restarts_read_back_with_vtkio() {
     assert!(points.iter().all(|x| (0.0..=1.0).contains(x)));
 
     // the restart holds Float64 positions, bit-equal to the particles that were written
-    let own =
-        sphdem_io::restart::read_restart::<glam::DVec2>(&naming::restart_vtu(&out, 2, 0)).unwrap();
+    let own = sphdem_io::restart::read_restart::<
+        glam::DVec2,
+        sphdem_core::particle::Particle<glam::DVec2>,
+    >(&naming::restart_vtu(&out, 2, 0))
+    .unwrap();
     assert_eq!(own.particles.len(), 144);
     let restart = sphdem_io::vtk::Vtu::read(&naming::restart_vtu(&out, 2, 0)).unwrap();
     assert_eq!(restart.points.unwrap().values.type_name(), "Float64");

@@ -9,6 +9,7 @@
 //! - `sphdem scale taylor_green --nx 400 --ranks 1,2,4`: strong scaling under MPI;
 //! - `sphdem new-project NAME`: copy a project under a new name.
 
+mod dem;
 mod font;
 mod plot;
 mod png;
@@ -43,6 +44,12 @@ enum CaseName {
     /// The Taylor–Green vortex (projects/taylor_green)
     #[value(name = "taylor_green")]
     TaylorGreen,
+    /// A DEM sphere bouncing on a floor (projects/dem_bounce; validate)
+    #[value(name = "dem_bounce")]
+    DemBounce,
+    /// 28 224 frictional grains settling onto a floor (projects/dem_settling; bench)
+    #[value(name = "dem_settling")]
+    DemSettling,
 }
 
 #[derive(Subcommand)]
@@ -57,9 +64,13 @@ enum Command {
         /// Directory for the run's files and the plot
         #[arg(long, default_value = "validation")]
         dir: PathBuf,
-        /// Largest acceptable relative error of max|v| at the end
+        /// Largest acceptable relative error (Taylor–Green: of max|v| at the end; dem_bounce:
+        /// of the first five apexes)
         #[arg(long, default_value_t = 0.02)]
         bound: f64,
+        /// Coefficient of restitution (dem_bounce)
+        #[arg(long, default_value_t = 0.5)]
+        restitution: f64,
     },
     /// Run time against error over a list of resolutions
     Bench {
@@ -74,6 +85,12 @@ enum Command {
         /// Directory for the CSV and the plot
         #[arg(long, default_value = "bench")]
         dir: PathBuf,
+        /// End time of the run (dem_settling: 0.02 s is 4 000 steps)
+        #[arg(long, default_value_t = 0.02)]
+        maxtime: f64,
+        /// Lattice layers (dem_settling: 36 gives 28 224 grains)
+        #[arg(long, default_value_t = 36)]
+        layers: usize,
     },
     /// Strong scaling under MPI: the same run on each number of ranks (builds the case with
     /// `--features mpi`; needs libopenmpi-dev libclang-dev and mpirun)
@@ -550,21 +567,51 @@ fn main() {
     exit_on_error("sphdem", join_thread_pool(cli.threads));
     let result = match &cli.command {
         Command::Validate {
-            case: CaseName::TaylorGreen,
+            case,
             nx,
             dir,
             bound,
-        } => validate(*nx, dir, *bound).map(|ok| {
+            restitution,
+        } => match case {
+            CaseName::TaylorGreen => validate(*nx, dir, *bound),
+            CaseName::DemBounce => {
+                dem::validate_bounce(*restitution, &dir.join("dem_bounce"), *bound)
+            }
+            CaseName::DemSettling => Err(DriverError::Usage(
+                "dem_settling is the speed case: use `sphdem bench dem_settling`".into(),
+            )),
+        }
+        .map(|ok| {
             if !ok {
                 std::process::exit(1)
             }
         }),
         Command::Bench {
-            case: CaseName::TaylorGreen,
+            case,
             nx,
             hfac,
             dir,
-        } => bench(nx, *hfac, dir),
+            maxtime,
+            layers,
+        } => match case {
+            CaseName::DemSettling => {
+                dem::bench_settling(*maxtime, *layers, &dir.join("dem_settling"))
+            }
+            CaseName::TaylorGreen => bench(nx, *hfac, dir),
+            CaseName::DemBounce => Err(DriverError::Usage(
+                "dem_bounce is a validation case: use `sphdem validate dem_bounce`".into(),
+            )),
+        },
+        Command::Scale {
+            case: CaseName::DemBounce | CaseName::DemSettling,
+            ..
+        }
+        | Command::Stress {
+            case: CaseName::DemBounce | CaseName::DemSettling,
+            ..
+        } => Err(DriverError::Usage(
+            "scale and stress run taylor_green only".into(),
+        )),
         Command::Scale {
             case: CaseName::TaylorGreen,
             nx,

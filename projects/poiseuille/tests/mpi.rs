@@ -49,7 +49,9 @@ fn walls_on_two_ranks_match_the_serial_run() {
     };
     let serial = base("serial");
     run(1, "1,1", &serial);
-    let mut reference = read_restart_all::<glam::DVec2>(&serial, 2).unwrap();
+    let mut reference =
+        read_restart_all::<glam::DVec2, sphdem_core::particle::Particle<glam::DVec2>>(&serial, 2)
+            .unwrap();
     reference.particles.sort_by_key(|p| p.tag);
     let t = reference.globals.time;
     // the flow has started (accuracy against the series is tests/tests/poiseuille.rs's job)
@@ -66,7 +68,9 @@ fn walls_on_two_ranks_match_the_serial_run() {
     for split in ["1,2", "2,1"] {
         let out = base(&format!("split{}", split.replace(',', "x")));
         run(2, split, &out);
-        let mut r = read_restart_all::<glam::DVec2>(&out, 2).unwrap();
+        let mut r =
+            read_restart_all::<glam::DVec2, sphdem_core::particle::Particle<glam::DVec2>>(&out, 2)
+                .unwrap();
         assert_eq!(r.globals, reference.globals);
         assert!(
             r.particles.iter().all(|p| (0.0..=1.0).contains(&p.r.y)),

@@ -72,7 +72,10 @@ fn output_tags(out: &str, k: u64, ranks: usize) -> Vec<i64> {
 
 fn assert_same_state(a: &str, b: &str, step: u64) {
     let sorted = |base: &str| {
-        let mut r = read_restart_all::<glam::DVec2>(base, step).unwrap();
+        let mut r = read_restart_all::<glam::DVec2, sphdem_core::particle::Particle<glam::DVec2>>(
+            base, step,
+        )
+        .unwrap();
         r.particles.sort_by_key(|p| p.tag);
         r
     };

@@ -9,7 +9,9 @@
 
 use super::{Boundaries, Face, Halo, Transform};
 use crate::error::SimError;
+use crate::fields::Fields;
 use crate::particle::Particle;
+use crate::species::Species;
 use crate::vector::Vector;
 use std::ops::Range;
 
@@ -21,13 +23,13 @@ pub trait Transport: Send + Sync {
     fn size(&self) -> usize;
     /// Send `send` to rank `to` and append to `out` what rank `from` sends with the same `tag`
     /// (either may be absent). Must not deadlock whatever order the ranks call it in.
-    fn swap<V: Vector>(
+    fn swap<V: Vector, P: Fields<V>>(
         &self,
         to: Option<usize>,
         from: Option<usize>,
         tag: i32,
-        send: &[Particle<V>],
-        out: &mut Vec<Particle<V>>,
+        send: &[P],
+        out: &mut Vec<P>,
     );
     /// Global minimum over ranks.
     fn min_all(&self, x: f64) -> f64;
@@ -50,8 +52,9 @@ struct Link<V: Vector> {
 /// Message tags: ghosts along axis d towards side s use `2d + s`, migration `8 + 2d + s`.
 const MIGRATION_TAG: i32 = 8;
 
-/// The halo of the sub-domain [lower, upper] of the global box, with the given faces.
-pub struct FaceHalo<V: Vector, T: Transport> {
+/// The halo of the sub-domain [lower, upper] of the global box, with the given faces, for the
+/// particles of species `P`.
+pub struct FaceHalo<V: Vector, T: Transport, P: Species<V> = Particle<V>> {
     transport: T,
     lower: V,
     upper: V,
@@ -59,10 +62,10 @@ pub struct FaceHalo<V: Vector, T: Transport> {
     /// `faces[d][0]` beyond the lower face along axis d, `faces[d][1]` beyond the upper face.
     faces: Vec<[Face<V>; 2]>,
     links: Vec<Link<V>>,
-    packed: Vec<Particle<V>>,
+    packed: Vec<P>,
 }
 
-impl<V: Vector, T: Transport> FaceHalo<V, T> {
+impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
     /// The halo of sub-domain [`lower`, `upper`] of `global`, whose faces are `faces` (NDIM pairs).
     pub fn with_faces(
         transport: T,
@@ -90,18 +93,13 @@ impl<V: Vector, T: Transport> FaceHalo<V, T> {
 
     /// Carry out `link`: the images of its send list, made from `particles` as they are now,
     /// appended to `arrived`.
-    fn transfer(
-        &mut self,
-        link: &Link<V>,
-        particles: &[Particle<V>],
-        arrived: &mut Vec<Particle<V>>,
-    ) {
+    fn transfer(&mut self, link: &Link<V>, particles: &[P], arrived: &mut Vec<P>) {
         let mut packed = std::mem::take(&mut self.packed);
         packed.clear();
         packed.extend(
             link.send
                 .iter()
-                .map(|(i, t)| t.apply(&particles[*i as usize])),
+                .map(|(i, t)| particles[*i as usize].transformed(t)),
         );
         if link.local {
             arrived.extend_from_slice(&packed);
@@ -113,16 +111,16 @@ impl<V: Vector, T: Transport> FaceHalo<V, T> {
     }
 }
 
-fn blow_up<V: Vector>(step: u64, time: f64, p: &Particle<V>, what: String) -> SimError {
+fn blow_up<V: Vector, P: Species<V>>(step: u64, time: f64, p: &P, what: String) -> SimError {
     SimError::BlowUp {
         step,
         time,
-        tag: p.tag,
+        tag: p.tag(),
         what,
     }
 }
 
-impl<V: Vector, T: Transport> Halo<V> for FaceHalo<V, T> {
+impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
     fn rank(&self) -> usize {
         self.transport.rank()
     }
@@ -133,22 +131,17 @@ impl<V: Vector, T: Transport> Halo<V> for FaceHalo<V, T> {
         (self.lower, self.upper)
     }
 
-    fn migrate(
-        &mut self,
-        particles: &mut Vec<Particle<V>>,
-        step: u64,
-        time: f64,
-    ) -> Result<(), SimError> {
+    fn migrate(&mut self, particles: &mut Vec<P>, step: u64, time: f64) -> Result<(), SimError> {
         self.links.clear();
         let mut error = None;
-        let mut leaving: [Vec<Particle<V>>; 2] = [Vec::new(), Vec::new()];
+        let mut leaving: [Vec<P>; 2] = [Vec::new(), Vec::new()];
         for d in 0..V::NDIM {
             let (lo, hi) = (self.lower.get(d), self.upper.get(d));
             let (glo, ghi) = (self.global.lower.get(d), self.global.upper.get(d));
             let glen = ghi - glo;
             let mut i = 0;
             while i < particles.len() {
-                let x = particles[i].r.get(d);
+                let x = particles[i].position().get(d);
                 let side = if x < lo {
                     0
                 } else if x >= hi {
@@ -159,13 +152,13 @@ impl<V: Vector, T: Transport> Halo<V> for FaceHalo<V, T> {
                 };
                 match self.faces[d][side] {
                     Face::Rank(_, t) => {
-                        leaving[side].push(t.apply(&particles.swap_remove(i)));
+                        leaving[side].push(particles.swap_remove(i).transformed(&t));
                         continue;
                     }
-                    Face::Wrap(t) => particles[i] = t.apply(&particles[i]),
+                    Face::Wrap(t) => particles[i] = particles[i].transformed(&t),
                     // reflected in the wall (a particle exactly on it stays as it is)
                     Face::Mirror { wall, .. } if x != wall => {
-                        particles[i] = Transform::mirror(d, wall, false).apply(&particles[i]);
+                        particles[i] = particles[i].transformed(&Transform::mirror(d, wall, false));
                     }
                     Face::Mirror { .. } => {}
                     Face::Closed => {
@@ -179,7 +172,7 @@ impl<V: Vector, T: Transport> Halo<V> for FaceHalo<V, T> {
                         }
                     }
                 }
-                let x = particles[i].r.get(d);
+                let x = particles[i].position().get(d);
                 if matches!(self.faces[d][side], Face::Wrap(_) | Face::Mirror { .. })
                     && !(lo..=hi).contains(&x)
                 {
@@ -204,7 +197,7 @@ impl<V: Vector, T: Transport> Halo<V> for FaceHalo<V, T> {
                 out.clear();
                 if let Some(p) = particles[first..]
                     .iter()
-                    .find(|p| !(lo..=hi).contains(&p.r.get(d)))
+                    .find(|p| !(lo..=hi).contains(&p.position().get(d)))
                 {
                     error.get_or_insert(blow_up(
                         step,
@@ -213,7 +206,7 @@ impl<V: Vector, T: Transport> Halo<V> for FaceHalo<V, T> {
                         format!(
                             "moved more than one sub-domain in a step (r[{d}] = {:.6e}, \
                              sub-domain [{lo}, {hi}])",
-                            p.r.get(d)
+                            p.position().get(d)
                         ),
                     ));
                 }
@@ -222,7 +215,7 @@ impl<V: Vector, T: Transport> Halo<V> for FaceHalo<V, T> {
         self.agree(error.map_or(Ok(()), Err))
     }
 
-    fn make_ghosts(&mut self, particles: &mut Vec<Particle<V>>, margin: f64) {
+    fn make_ghosts(&mut self, particles: &mut Vec<P>, margin: f64) {
         self.links.clear();
         let mut arrived = Vec::new();
         for d in 0..V::NDIM {
@@ -240,7 +233,7 @@ impl<V: Vector, T: Transport> Halo<V> for FaceHalo<V, T> {
                 };
                 let list = |t: Transform<V>| -> Vec<(u32, Transform<V>)> {
                     (0..count)
-                        .filter(|&i| near(particles[i].r.get(d)))
+                        .filter(|&i| near(particles[i].position().get(d)))
                         .map(|i| (i as u32, t))
                         .collect()
                 };
@@ -284,7 +277,7 @@ impl<V: Vector, T: Transport> Halo<V> for FaceHalo<V, T> {
         }
     }
 
-    fn sync_ghosts(&mut self, particles: &mut [Particle<V>]) {
+    fn sync_ghosts(&mut self, particles: &mut [P]) {
         let links = std::mem::take(&mut self.links);
         let mut arrived = Vec::new();
         for link in &links {
@@ -300,11 +293,7 @@ impl<V: Vector, T: Transport> Halo<V> for FaceHalo<V, T> {
         self.links = links;
     }
 
-    fn reverse_sum(
-        &mut self,
-        particles: &mut [Particle<V>],
-        add: &(dyn Fn(&mut Particle<V>, &Particle<V>) + Sync),
-    ) {
+    fn reverse_sum(&mut self, particles: &mut [P], add: &(dyn Fn(&mut P, &P) + Sync)) {
         let links = std::mem::take(&mut self.links);
         let mut back = Vec::new();
         for link in links.iter().rev() {

@@ -18,7 +18,8 @@ pub use face::Face;
 pub use serial::{Alone, SerialHalo};
 
 use crate::error::SimError;
-use crate::particle::{Kind, Particle};
+use crate::particle::Particle;
+use crate::species::Species;
 use crate::vector::Vector;
 
 /// The global box and what happens at each of its faces (seed section 3.1.2).
@@ -37,7 +38,8 @@ pub struct Boundaries<V: Vector> {
 }
 
 /// An affine map applied to a particle when it is copied or moved through a face:
-/// r' = flip∘r + shift, v' = vflip∘v (also v̂, v0), ρ' = ρ + dens_add (fluid only).
+/// r' = flip∘r + shift, v' = vflip∘v (also v̂, v0), ρ' = ρ + dens_add (fluid only); each field
+/// of a particle maps by its declared [`crate::fields::Role`].
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Transform<V: Vector> {
     /// ±1 per component of the position.
@@ -48,15 +50,6 @@ pub struct Transform<V: Vector> {
     pub vflip: V,
     /// Added to the density of fluid particles.
     pub dens_add: f64,
-}
-
-#[inline(always)]
-fn mul_elem<V: Vector>(a: V, b: V) -> V {
-    let mut out = a;
-    for d in 0..V::NDIM {
-        out.set(d, a.get(d) * b.get(d));
-    }
-    out
 }
 
 fn ones<V: Vector>() -> V {
@@ -99,31 +92,18 @@ impl<V: Vector> Transform<V> {
     /// The map "first `self`, then `next`".
     pub fn then(self, next: Transform<V>) -> Self {
         Transform {
-            flip: mul_elem(self.flip, next.flip),
-            shift: mul_elem(self.shift, next.flip) + next.shift,
-            vflip: mul_elem(self.vflip, next.vflip),
+            flip: self.flip.mul_elem(next.flip),
+            shift: self.shift.mul_elem(next.flip) + next.shift,
+            vflip: self.vflip.mul_elem(next.vflip),
             dens_add: self.dens_add + next.dens_add,
         }
     }
-
-    /// Apply the map to a copy of `p`.
-    #[inline(always)]
-    pub fn apply(&self, p: &Particle<V>) -> Particle<V> {
-        let mut q = *p;
-        q.r = mul_elem(p.r, self.flip) + self.shift;
-        q.v = mul_elem(p.v, self.vflip);
-        q.vhat = mul_elem(p.vhat, self.vflip);
-        q.v0 = mul_elem(p.v0, self.vflip);
-        if p.iam == Kind::Sph {
-            q.dens += self.dens_add;
-        }
-        q
-    }
 }
 
-/// The operations that connect a sub-domain to its neighbours. Particles live in one array:
-/// the `n_local` owned particles first, then the ghosts this halo appended.
-pub trait Halo<V: Vector>: Send + Sync {
+/// The operations that connect a sub-domain to its neighbours, for the particles of one species
+/// `P` (each species has its own halo, with its own ghosts). Particles live in one array: the
+/// `n_local` owned particles first, then the ghosts this halo appended.
+pub trait Halo<V: Vector, P: Species<V> = Particle<V>>: Send + Sync {
     /// This process's rank and the number of ranks.
     fn rank(&self) -> usize;
     /// Number of ranks.
@@ -133,24 +113,15 @@ pub trait Halo<V: Vector>: Send + Sync {
     /// Forget the ghosts and move every particle of `particles` (locals only: the caller has
     /// removed the ghosts) that left the sub-domain to where it belongs (wrap, reflect, or send to
     /// its new owner; received particles are appended). `step` and `time` label a blow-up error.
-    fn migrate(
-        &mut self,
-        particles: &mut Vec<Particle<V>>,
-        step: u64,
-        time: f64,
-    ) -> Result<(), SimError>;
+    fn migrate(&mut self, particles: &mut Vec<P>, step: u64, time: f64) -> Result<(), SimError>;
     /// Append to `particles` (locals only) ghost copies of every particle within `margin` of a face
     /// shared with a neighbour (including periodic and mirror images). Corners and edges are covered.
-    fn make_ghosts(&mut self, particles: &mut Vec<Particle<V>>, margin: f64);
+    fn make_ghosts(&mut self, particles: &mut Vec<P>, margin: f64);
     /// Refresh every ghost from its owner (same list and order as `make_ghosts`), after the owners'
     /// fields changed.
-    fn sync_ghosts(&mut self, particles: &mut [Particle<V>]);
+    fn sync_ghosts(&mut self, particles: &mut [P]);
     /// Combine each ghost's contribution back into its owner with `add(owner, ghost)`.
-    fn reverse_sum(
-        &mut self,
-        particles: &mut [Particle<V>],
-        add: &(dyn Fn(&mut Particle<V>, &Particle<V>) + Sync),
-    );
+    fn reverse_sum(&mut self, particles: &mut [P], add: &(dyn Fn(&mut P, &P) + Sync));
     /// Global minimum over ranks.
     fn min_all(&self, x: f64) -> f64;
     /// Global sums over ranks, element by element, in place.

@@ -2,7 +2,9 @@
 //! its only neighbours.
 
 use super::{Boundaries, Face, FaceHalo, Transport};
+use crate::fields::Fields;
 use crate::particle::Particle;
+use crate::species::Species;
 use crate::vector::Vector;
 
 /// The transport of a single process: there is no other rank to talk to.
@@ -16,13 +18,13 @@ impl Transport for Alone {
     fn size(&self) -> usize {
         1
     }
-    fn swap<V: Vector>(
+    fn swap<V: Vector, P: Fields<V>>(
         &self,
         to: Option<usize>,
         from: Option<usize>,
         _tag: i32,
-        _send: &[Particle<V>],
-        _out: &mut Vec<Particle<V>>,
+        _send: &[P],
+        _out: &mut Vec<P>,
     ) {
         assert!(
             to.is_none() && from.is_none(),
@@ -35,10 +37,11 @@ impl Transport for Alone {
     fn sum_all(&self, _xs: &mut [f64]) {}
 }
 
-/// The halo of a single process: periodic and mirror images of its own particles.
-pub type SerialHalo<V> = FaceHalo<V, Alone>;
+/// The halo of a single process: periodic and mirror images of its own particles (of species
+/// `P`, the fluid by default).
+pub type SerialHalo<V, P = Particle<V>> = FaceHalo<V, Alone, P>;
 
-impl<V: Vector> FaceHalo<V, Alone> {
+impl<V: Vector, P: Species<V>> FaceHalo<V, Alone, P> {
     /// A serial halo over the global box.
     pub fn new(bounds: Boundaries<V>) -> Self {
         let faces = (0..V::NDIM)

@@ -1,5 +1,6 @@
 //! The `setup` and `run` programs of every project.
 
+mod dem;
 mod error;
 mod processes;
 mod progress;
@@ -7,6 +8,7 @@ mod run;
 mod setup;
 mod threads;
 
+pub use dem::{dem_simulation, run_dem, write_dem_initial, DemReport};
 pub use error::{exit_on_error, DriverError};
 use processes::{refuse_multiple_ranks, Processes};
 pub use progress::Progress;

@@ -220,12 +220,12 @@ impl Writer {
         if restart {
             write_restart(
                 &naming::restart_vtu(&self.base, k, self.rank),
-                &Restart {
-                    particles: ps.to_vec(),
-                    params: sim.params.clone(),
-                    globals: g.clone(),
-                    pieces: self.ranks as u64,
-                },
+                &Restart::new(
+                    ps.to_vec(),
+                    sim.params.clone(),
+                    g.clone(),
+                    self.ranks as u64,
+                ),
             )?;
         }
         Ok(())
@@ -378,7 +378,7 @@ fn read_input<S: Scheme>(
     processes: &Processes,
 ) -> Result<Input<S::V>, DriverError> {
     let input = check_names(args)?;
-    let first = read_restart::<S::V>(&input)?;
+    let first = read_restart::<S::V, Particle<S::V>>(&input)?;
     let bounds = first.params.boundaries::<S::V>();
     let split = processes.split(&bounds, args.split.as_deref())?;
     let nd = S::V::NDIM;

@@ -99,12 +99,7 @@ pub fn write_initial<V: Vector>(
     );
     write_restart(
         &restart,
-        &Restart {
-            particles: data.locals().to_vec(),
-            params: params.clone(),
-            globals: globals.clone(),
-            pieces: 1,
-        },
+        &Restart::new(data.locals().to_vec(), params.clone(), globals.clone(), 1),
     )?;
     GlobalsFile::create(&naming::globals(name, 0))?.append(&globals, &summarise(&data))?;
     domain_file::write_domain(

@@ -1,0 +1,147 @@
+//! The DEM grain (seed section 6.1: the `dem` particle): a sphere with its own radius
+//! (polydisperse), mass, moment of inertia, velocity, angular velocity, the force and torque of
+//! the last contact evaluation, and its contact history (the tangential springs, keyed by the
+//! tag of the other body), declared once for the halo, the wire, the restart and the outputs.
+
+use crate::declare_fields;
+use crate::neighbours::Located;
+use crate::particle::Kind;
+use crate::species::Species;
+use glam::DVec3;
+
+/// Most contacts one grain can hold at once (12 is the kissing number of equal spheres; a
+/// polydisperse packing can exceed it: a grain touching more is reported, never truncated).
+pub const MAX_CONTACTS: usize = 16;
+
+/// The tag that marks an unused slot of the contact history (walls have tags `WALL_TAG + w`).
+pub const NO_CONTACT: u64 = u64::MAX;
+
+/// The tag of wall `w` in a contact history.
+pub const WALL_TAG: u64 = u64::MAX - 1024;
+
+/// One DEM grain. Forces and torques are stored as accelerations (per unit mass and per unit
+/// moment of inertia), as the seed stores every force.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct DemParticle {
+    /// Unique identifier.
+    pub tag: u64,
+    /// The kind (`Kind::Dem`, or `Kind::DemBoundary` for a grain that never moves).
+    pub iam: Kind,
+    /// Position of the centre.
+    pub r: DVec3,
+    /// Velocity.
+    pub v: DVec3,
+    /// Angular velocity ω.
+    pub omega: DVec3,
+    /// Acceleration from contacts, walls and body forces, F/m.
+    pub f: DVec3,
+    /// Angular acceleration from contact torques, T/I.
+    pub torque: DVec3,
+    /// Radius R.
+    pub radius: f64,
+    /// Mass m = ρ_p (4/3) π R³.
+    pub mass: f64,
+    /// Moment of inertia I = (2/5) m R² (solid sphere).
+    pub inertia: f64,
+    /// Number of bodies (grains and walls) touching it at the last contact evaluation.
+    pub contacts: f64,
+    /// Tags of the bodies of the tangential springs (`NO_CONTACT` for a free slot).
+    pub touching: [u64; MAX_CONTACTS],
+    /// The tangential springs s (Cundall–Strack), one per touching body.
+    pub springs: [DVec3; MAX_CONTACTS],
+}
+
+impl Default for DemParticle {
+    fn default() -> Self {
+        DemParticle {
+            tag: 0,
+            iam: Kind::Dem,
+            r: DVec3::ZERO,
+            v: DVec3::ZERO,
+            omega: DVec3::ZERO,
+            f: DVec3::ZERO,
+            torque: DVec3::ZERO,
+            radius: 0.0,
+            mass: 0.0,
+            inertia: 0.0,
+            contacts: 0.0,
+            touching: [NO_CONTACT; MAX_CONTACTS],
+            springs: [DVec3::ZERO; MAX_CONTACTS],
+        }
+    }
+}
+
+impl DemParticle {
+    /// A solid sphere of radius R and density ρ_p at `r` with velocity `v` (the seed's
+    /// `p.mass = DEM_VOL*DEM_DENS; p.iam = dem`): m = ρ_p (4/3) π R³, I = (2/5) m R².
+    pub fn sphere(tag: u64, r: DVec3, v: DVec3, radius: f64, density: f64) -> Self {
+        let mass = density * 4.0 / 3.0 * std::f64::consts::PI * radius.powi(3);
+        DemParticle {
+            tag,
+            r,
+            v,
+            radius,
+            mass,
+            inertia: 0.4 * mass * radius * radius,
+            ..Default::default()
+        }
+    }
+
+    /// The tangential spring towards body `tag`, if the grain holds one.
+    #[inline(always)]
+    pub fn spring(&self, tag: u64) -> Option<DVec3> {
+        self.touching
+            .iter()
+            .position(|&t| t == tag)
+            .map(|k| self.springs[k])
+    }
+}
+
+declare_fields! {
+    impl[] Fields<DVec3> for DemParticle;
+    density_drop_if |_p| false;
+    fields {
+        tag: Tag,
+        iam: Kind,
+        r: Position,
+        v: Velocity,
+        omega: Axial,
+        f: Velocity,
+        torque: Axial,
+        radius: Plain,
+        mass: Plain,
+        inertia: Plain,
+        contacts: Plain,
+        touching: Plain,
+        springs: Displacement,
+    }
+}
+
+impl Located<DVec3> for DemParticle {
+    #[inline(always)]
+    fn position(&self) -> DVec3 {
+        self.r
+    }
+    /// The reach length of a grain is its radius: the container's support factor times the
+    /// larger radius of a pair covers the reach of the contact law.
+    #[inline(always)]
+    fn smoothing_length(&self) -> f64 {
+        self.radius
+    }
+}
+
+impl Species<DVec3> for DemParticle {
+    #[inline(always)]
+    fn tag(&self) -> u64 {
+        self.tag
+    }
+    fn unsound(&self) -> Option<String> {
+        let finite = self.r.is_finite() && self.v.is_finite() && self.omega.is_finite();
+        (!(finite && self.f.is_finite() && self.radius > 0.0 && self.mass > 0.0)).then(|| {
+            format!(
+                "has a non-finite or non-physical state (r = {:?}, v = {:?}, ω = {:?}, R = {:e}, m = {:e})",
+                self.r, self.v, self.omega, self.radius, self.mass
+            )
+        })
+    }
+}

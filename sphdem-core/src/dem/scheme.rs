@@ -1,0 +1,25 @@
+//! The compile-time configuration of a DEM scene: a project's `customConstants.rs` implements
+//! [`DemScheme`], and its cargo features (the seed's `LINEAR`, `HERTZ`, `LUBRICATION`,
+//! `FIXED_DEM`, `NO_DEM_CONTACTS`, `DEM_BLOCK`) choose the law and the switches, so a switch a
+//! scene does not use is never compiled into its contact loop.
+
+use super::params::LawConstants;
+
+/// The types and switches of a DEM scene that are fixed when the project is compiled.
+pub trait DemScheme: Send + Sync + 'static {
+    /// The normal contact law (`Linear` with `LINEAR`, `Hertz` with `HERTZ`, `Lubrication`
+    /// with `LUBRICATION`).
+    type Law: LawConstants;
+    /// Tangential Coulomb friction on a Cundall–Strack spring (off: normal forces only, as the
+    /// seed).
+    const FRICTION: bool = false;
+    /// Rolling resistance (constant directional torque).
+    const ROLLING: bool = false;
+    /// `FIXED_DEM`: every grain stays where it is.
+    const FIXED_DEM: bool = false;
+    /// `NO_DEM_CONTACTS`: no grain–grain contacts (walls still act).
+    const NO_DEM_CONTACTS: bool = false;
+    /// `DEM_BLOCK`: every grain moves with the mean acceleration of all, as one rigid block
+    /// that does not rotate.
+    const DEM_BLOCK: bool = false;
+}
