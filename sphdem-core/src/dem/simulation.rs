@@ -129,7 +129,7 @@ pub struct DemSimulation<S: DemScheme> {
 impl<S: DemScheme> DemSimulation<S> {
     /// A simulation of `grains` (all owned by this rank) in the box of `params`, with the halo
     /// `halo` and the walls `walls`. Refused, with one line naming the values: a time step above
-    /// t_c/10, two grains that overlap, a wall that cuts through a grain.
+    /// t_c/10, and at step 0 two grains that overlap or a wall that cuts through a grain.
     pub fn new(
         grains: Vec<DemParticle>,
         params: Params,
@@ -152,8 +152,11 @@ impl<S: DemScheme> DemSimulation<S> {
         };
         sim.check_time_step()?;
         sim.data.rebuild()?;
-        let overlap = sim.first_overlap();
-        sim.data.halo().agree(overlap)?;
+        // a run continued from a later restart holds contacts: only the initial state is checked
+        if sim.data.globals.step == 0 {
+            let overlap = sim.first_overlap();
+            sim.data.halo().agree(overlap)?;
+        }
         sim.data.globals.dt = sim.dem.dt;
         Ok(sim)
     }

@@ -167,6 +167,9 @@ pub fn run_dem<S: DemScheme>(
         series.push((t, naming::file_name(&pvtu)));
         pvd::write_pvd(&naming::pvd(&args.output), &series)?;
         if out % sim.params.restart_every_n_steps.max(1) == 0 || t >= maxtime - eps {
+            // a run restarted from this file starts with a full rebuild at these positions;
+            // rebuilding here too keeps this run's sums in the order of the restarted one
+            sim.data.rebuild()?;
             write_restart(
                 &naming::restart_vtu(&args.output, out, 0),
                 &restart_of(&sim),
