@@ -1,19 +1,22 @@
 //! `setup` and `run` of a DEM project: the grains' step-0 restart (with the DEM constants as
-//! field data), and the run that steps the DEM stage to MAXTIME with outputs (`.vtu`, `.pvd`,
-//! Globals) and restarts on the schedule of MAXTIME/OUTSTEP. One process (threads inside it);
-//! decomposing a DEM run over MPI ranks is not wired into these programs yet.
+//! field data), and the run that steps the DEM stage to MAXTIME with outputs (`.vtu`, `.pvtu`,
+//! `.pvd`) and restarts on the schedule of MAXTIME/OUTSTEP, on any number of MPI ranks (the box
+//! split as for the fluid; the grains migrate and have ghosts through their own halo).
 
-use super::{join_thread_pool, DriverError, Progress, RunArgs, SetupArgs};
+use super::run::check_names;
+use super::{join_thread_pool, DriverError, Processes, Progress, RunArgs, SetupArgs};
+use crate::decomposition::owner;
 use glam::DVec3;
 use sphdem_core::dem::params::DemParams;
 use sphdem_core::dem::particle::DemParticle;
 use sphdem_core::dem::scheme::DemScheme;
 use sphdem_core::dem::simulation::{DemHooks, DemSimulation};
 use sphdem_core::dem::wall::Wall;
+use sphdem_core::error::SimError;
 use sphdem_core::globals::Globals;
 use sphdem_core::halo::SerialHalo;
 use sphdem_core::params::Params;
-use sphdem_io::restart::{read_restart, write_restart, Restart};
+use sphdem_io::restart::{add_restart_pieces, read_restart, write_restart, Restart};
 use sphdem_io::{naming, output, pvd, vtk};
 use std::time::Instant;
 
@@ -89,57 +92,111 @@ pub fn write_dem_initial<S: DemScheme>(
 pub struct DemReport {
     /// Steps taken.
     pub steps: u64,
-    /// Number of grains.
+    /// Number of grains on all ranks.
     pub grains: usize,
-    /// Wall-clock seconds spent stepping (excluding file output).
+    /// Wall-clock seconds spent stepping (excluding file output), on rank 0.
     pub step_seconds: f64,
     /// The last output number written.
     pub last_output: u64,
+    /// The split of the box over the ranks.
+    pub split: Vec<usize>,
+    /// This process's rank.
+    pub rank: usize,
 }
 
-/// Run a DEM project as `run NAME STEP OUT` does: continue from restart `STEP` of `NAME` to
-/// MAXTIME (or `--maxtime`), writing output k at time k·MAXTIME/OUTSTEP and a restart every
-/// RESTART_EVERY_N_STEPS outputs; `hooks` are the project's.
+/// Run a DEM project as `run NAME STEP OUT` does, on every rank of the job (one process without
+/// the `mpi` feature): continue from restart `STEP` of `NAME` (written by any number of ranks)
+/// to MAXTIME (or `--maxtime`), writing output k at time k·MAXTIME/OUTSTEP (a `.vtu` per rank,
+/// the `.pvtu` and `.pvd` on rank 0) and a restart every RESTART_EVERY_N_STEPS outputs; `hooks`
+/// are the project's. Results are bit-identical on any number of threads and ranks.
 pub fn run_dem<S: DemScheme>(
     args: &RunArgs,
     walls: Vec<Wall>,
     hooks: &mut impl DemHooks,
 ) -> Result<DemReport, DriverError> {
-    super::refuse_multiple_ranks(
-        "a DEM run is one process for now (threads inside it)",
-        "run it without mpirun; --threads sets the threads",
+    // as `run`: an existing pool is kept, and only the main thread joins a new one
+    if std::thread::current().name() == Some("main") {
+        let _ = join_thread_pool(None);
+    }
+    let processes = Processes::start()?;
+    let result = run_dem_on::<S>(&processes, args, walls, hooks);
+    processes.report("run", result)
+}
+
+/// Read this rank's grains from the restart and build the simulation; collective.
+fn start_dem<S: DemScheme>(
+    processes: &Processes,
+    args: &RunArgs,
+    walls: Vec<Wall>,
+) -> Result<(DemSimulation<S>, Vec<usize>), DriverError> {
+    let input = check_names(args).and_then(|input| {
+        let first = read_restart::<DVec3, DemParticle>(&input)?;
+        let bounds = first.params.boundaries::<DVec3>();
+        let split = processes.split(&bounds, args.split.as_deref())?;
+        let (lo, hi) = (first.params.rmin, first.params.rmax);
+        let rank = processes.rank();
+        let restart = add_restart_pieces(first, &args.input, args.step, |p| {
+            owner(&lo, &hi, &split, &p.r.to_array()) == rank
+        })?;
+        Ok((restart, split))
+    });
+    // a rank that cannot read its input stops every rank before the first exchange
+    if processes.first_failure(input.is_err()).is_some() {
+        return Err(input.err().unwrap_or(DriverError::Sim(SimError::OtherRank)));
+    }
+    let (mut restart, split) = input?;
+    restart.globals.out_step = args.step;
+    let dem = DemParams::<S::Law>::from_fields(|n| restart.extra(n).map(<[f64]>::to_vec))
+        .map_err(|name| {
+            DriverError::Usage(format!(
+                "the restart holds no DEM constant {name}; it was not written by a DEM project's setup"
+            ))
+        })?;
+    let halo = processes.halo::<DVec3, DemParticle>(restart.params.boundaries(), &split);
+    let sim = DemSimulation::new(
+        restart.particles,
+        restart.params,
+        dem,
+        walls,
+        restart.globals,
+        halo,
     )?;
-    let _ = join_thread_pool(None);
-    let input = naming::restart_vtu(&args.input, args.step, 0);
-    if !input.exists() {
-        return Err(DriverError::Usage(format!(
-            "{} not found: no restart at step {}; run ./setup {} first",
-            input.display(),
-            args.step,
-            args.input
-        )));
-    }
-    super::require_parent_dir(&args.output)?;
-    let first_output = naming::output_vtu(&args.output, args.step + 1, 0);
-    if first_output.exists() && !args.overwrite && args.output != args.input {
-        return Err(DriverError::Usage(format!(
-            "{} exists; pass --overwrite to replace that run, or choose another OUT",
-            first_output.display()
-        )));
-    }
-    let restart = read_restart::<DVec3, DemParticle>(&input)?;
-    let mut sim = dem_simulation::<S>(restart, walls)?;
+    Ok((sim, split))
+}
+
+/// Make a rank's file operation collective (see `run`'s `agreed`).
+fn agreed<S: DemScheme, T>(
+    sim: &DemSimulation<S>,
+    result: Result<T, DriverError>,
+) -> Result<T, DriverError> {
+    let verdict = sim
+        .data
+        .halo()
+        .agree(result.as_ref().map(|_| ()).map_err(|_| SimError::OtherRank));
+    let value = result?;
+    verdict?;
+    Ok(value)
+}
+
+fn run_dem_on<S: DemScheme>(
+    processes: &Processes,
+    args: &RunArgs,
+    walls: Vec<Wall>,
+    hooks: &mut impl DemHooks,
+) -> Result<DemReport, DriverError> {
+    let (rank, ranks) = (processes.rank(), processes.size());
+    let (mut sim, split) = start_dem::<S>(processes, args, walls)?;
     let interval = sim.params.output_interval();
     let maxtime = args.maxtime.unwrap_or(sim.params.maxtime);
     let (t0, step0) = (sim.globals().time, sim.globals().step);
-    let mut progress = Progress::new(t0, maxtime, step0, args.quiet);
+    let quiet = args.quiet || rank != 0;
+    let mut progress = Progress::new(t0, maxtime, step0, quiet);
     let mut series = Vec::new();
     let mut out = sim.globals().out_step;
-    let mut seconds = 0.0;
     let eps = 1e-9 * sim.dem.dt;
     while sim.globals().time < maxtime - eps {
+        // output k is due at k·interval, so a run and its restarts share one schedule
         let next = ((out + 1) as f64 * interval).min(maxtime);
-        let start = Instant::now();
         while sim.globals().time < next - eps {
             let left = next - sim.globals().time;
             if left < sim.dem.dt * (1.0 + 1e-9) {
@@ -149,38 +206,66 @@ pub fn run_dem<S: DemScheme>(
             }
             progress.update(sim.globals().time, sim.globals().step);
         }
-        seconds += start.elapsed().as_secs_f64();
         out += 1;
         sim.data.globals.out_step = out;
-        let t = sim.globals().time;
-        let path = naming::output_vtu(&args.output, out, 0);
-        let vtu = output::write_output(
-            &path,
-            vtk::Encoding::Raw,
-            sim.data.locals(),
-            t,
-            |r| r,
-            |v, _| v,
-        )?;
-        let pvtu = naming::output_pvtu(&args.output, out);
-        vtk::write_pvtu(&pvtu, &vtu, &[naming::file_name(&path)])?;
-        series.push((t, naming::file_name(&pvtu)));
-        pvd::write_pvd(&naming::pvd(&args.output), &series)?;
-        if out % sim.params.restart_every_n_steps.max(1) == 0 || t >= maxtime - eps {
+        let t0 = Instant::now();
+        let restart = out % sim.params.restart_every_n_steps.max(1) == 0 || next >= maxtime - eps;
+        let written = write_dem_files(&sim, &args.output, rank, ranks, restart, &mut series);
+        agreed(&sim, written)?;
+        if restart {
             // a run restarted from this file starts with a full rebuild at these positions;
             // rebuilding here too keeps this run's sums in the order of the restarted one
             sim.data.rebuild()?;
-            write_restart(
-                &naming::restart_vtu(&args.output, out, 0),
-                &restart_of(&sim),
-            )?;
         }
+        sim.data.globals.timers.io += t0.elapsed().as_secs_f64();
     }
     progress.finish();
+    let mut count = [sim.data.locals().len() as f64];
+    sim.data.halo().sum_all(&mut count);
+    let g = sim.globals();
     Ok(DemReport {
-        steps: sim.globals().step - step0,
-        grains: sim.data.locals().len(),
-        step_seconds: seconds,
+        steps: g.step - step0,
+        grains: count[0] as usize,
+        step_seconds: g.timers.step,
         last_output: out,
+        split,
+        rank,
     })
+}
+
+/// The files of output `out`: this rank's `.vtu` (and restart), and on rank 0 the `.pvtu` of
+/// all ranks' pieces and the `.pvd` series.
+fn write_dem_files<S: DemScheme>(
+    sim: &DemSimulation<S>,
+    base: &str,
+    rank: usize,
+    ranks: usize,
+    restart: bool,
+    series: &mut Vec<(f64, String)>,
+) -> Result<(), DriverError> {
+    let (t, out) = (sim.globals().time, sim.globals().out_step);
+    let path = naming::output_vtu(base, out, rank);
+    let vtu = output::write_output(
+        &path,
+        vtk::Encoding::Raw,
+        sim.data.locals(),
+        t,
+        |r| r,
+        |v, _| v,
+    )?;
+    if rank == 0 {
+        let pvtu = naming::output_pvtu(base, out);
+        let pieces: Vec<String> = (0..ranks)
+            .map(|r| naming::file_name(&naming::output_vtu(base, out, r)))
+            .collect();
+        vtk::write_pvtu(&pvtu, &vtu, &pieces)?;
+        series.push((t, naming::file_name(&pvtu)));
+        pvd::write_pvd(&naming::pvd(base), series)?;
+    }
+    if restart {
+        let mut r = restart_of(sim);
+        r.pieces = ranks as u64;
+        write_restart(&naming::restart_vtu(base, out, rank), &r)?;
+    }
+    Ok(())
 }

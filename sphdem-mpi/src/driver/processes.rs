@@ -3,7 +3,9 @@
 
 use super::DriverError;
 use crate::decomposition::choose_split;
+use sphdem_core::error::SimError;
 use sphdem_core::halo::{Boundaries, Halo, SerialHalo};
+use sphdem_core::species::Species;
 use sphdem_core::vector::Vector;
 
 /// How many ranks the launcher (mpirun, srun, …) started, from its environment.
@@ -85,6 +87,34 @@ impl Processes {
         (first < self.size).then_some(first)
     }
 
+    /// The result of a collective run: on several ranks an error is printed here, once, by the
+    /// lowest rank that found it (rank 0 for errors every rank found), before any rank exits,
+    /// and returned as [`DriverError::Reported`].
+    pub fn report<T>(
+        &self,
+        program: &str,
+        result: Result<T, DriverError>,
+    ) -> Result<T, DriverError> {
+        match result {
+            Err(e) if self.size() > 1 => {
+                // every rank gets here (all failures are agreed); of those that failed on their
+                // own account the lowest reports (rank 0 when every rank found the same error)
+                let own = !matches!(
+                    e,
+                    DriverError::Reported | DriverError::Sim(SimError::OtherRank)
+                );
+                if self.first_failure(own) == Some(self.rank()) {
+                    eprintln!("{program}: error: {e}");
+                }
+                // no rank exits before the message is out: mpirun stops the job at the first
+                // rank that exits with an error
+                self.barrier();
+                Err(DriverError::Reported)
+            }
+            other => other,
+        }
+    }
+
     /// Wait until every rank gets here.
     pub fn barrier(&self) {
         #[cfg(feature = "mpi")]
@@ -130,15 +160,21 @@ impl Processes {
         }
     }
 
-    /// This rank's halo for the split `split` of `bounds` (on one process, the serial halo).
-    pub fn halo<V: Vector>(&self, bounds: Boundaries<V>, split: &[usize]) -> Box<dyn Halo<V>> {
+    /// This rank's halo for the particles of species `P` in the split `split` of `bounds` (on one
+    /// process, the serial halo). Each species' halo talks over its own duplicate of the world.
+    pub fn halo<V: Vector, P: Species<V>>(
+        &self,
+        bounds: Boundaries<V>,
+        split: &[usize],
+    ) -> Box<dyn Halo<V, P>> {
         if self.size == 1 {
             return Box::new(SerialHalo::new(bounds));
         }
         #[cfg(feature = "mpi")]
         {
+            use mpi::topology::Communicator;
             Box::new(crate::mpi_halo::mpi_halo(
-                self.universe.world(),
+                self.universe.world().duplicate(),
                 bounds,
                 split,
             ))

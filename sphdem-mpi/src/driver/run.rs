@@ -90,7 +90,7 @@ fn available_restarts(input: &str) -> Vec<u64> {
     steps
 }
 
-fn check_names(args: &RunArgs) -> Result<PathBuf, DriverError> {
+pub(super) fn check_names(args: &RunArgs) -> Result<PathBuf, DriverError> {
     let input = naming::restart_vtu(&args.input, args.step, 0);
     if !input.exists() {
         let have = available_restarts(&args.input);
@@ -249,24 +249,7 @@ pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     }
     let processes = Processes::start()?;
     let result = run_on::<S, H>(&processes, args, make_hooks);
-    match result {
-        Err(e) if processes.size() > 1 => {
-            // every rank gets here (all failures are agreed); of those that failed on their own
-            // account the lowest reports (rank 0 when every rank found the same error)
-            let own = !matches!(
-                e,
-                DriverError::Reported | DriverError::Sim(SimError::OtherRank)
-            );
-            if processes.first_failure(own) == Some(processes.rank()) {
-                eprintln!("run: error: {e}");
-            }
-            // no rank exits before the message is out: mpirun stops the job at the first rank
-            // that exits with an error
-            processes.barrier();
-            Err(DriverError::Reported)
-        }
-        other => other,
-    }
+    processes.report("run", result)
 }
 
 fn run_on<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
