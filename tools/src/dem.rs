@@ -1,10 +1,16 @@
 //! The DEM cases of the `sphdem` command: `validate dem_bounce` (apex heights against the
-//! rigid-body e^(2n) h0 and against the contact-with-gravity reference) and `bench dem_settling`
-//! (particle-steps/s of the settling bed on one thread and on all threads).
+//! rigid-body e^(2n) h0 and against the contact-with-gravity reference), `validate dem_impacts`
+//! (head-on and oblique impacts against the rigid-body Coulomb solution) and
+//! `bench dem_settling` (particle-steps/s of the settling bed on one thread and on all threads).
 
+use crate::plot::{Plot, Series, PALETTE};
 use dem_bounce::{exact_apex, reference_apexes, Apexes, Bounce};
+use dem_impacts::Impacts;
 use dem_settling::Settling;
+use glam::DVec3;
+use sphdem_core::dem::particle::DemParticle;
 use sphdem_core::hooks::NoHooks;
+use sphdem_io::restart::read_restart_all;
 use sphdem_mpi::driver::{run_dem, write_dem_initial, DriverError, RunArgs, SetupArgs};
 use std::path::Path;
 
@@ -131,4 +137,105 @@ pub fn bench_settling(maxtime: f64, layers: usize, dir: &Path) -> Result<(), Dri
     }
     println!("  speed-up on {all} threads: {:.2}x", speeds[1] / speeds[0]);
     Ok(())
+}
+
+/// The impact tests at restitution `e` and friction `mu`: the head-on pair's rebound against e
+/// (and, at e = 1, its kinetic energy), and the oblique sweep against the rigid-body Coulomb
+/// solution, with a plot; PASS when e is within 1e-3 and every sliding impact's rebound
+/// velocity, spin and angle within 1 %.
+pub fn validate_impacts(e: f64, mu: f64, dir: &Path) -> Result<bool, DriverError> {
+    std::fs::create_dir_all(dir)
+        .map_err(|err| DriverError::Usage(format!("{}: {err}", dir.display())))?;
+    let case = dem_impacts::Case {
+        restitution: e,
+        friction: mu,
+        ..Default::default()
+    };
+    let init = dir.join("impacts").to_string_lossy().into_owned();
+    let out = dir.join("out").to_string_lossy().into_owned();
+    write_dem_initial::<Impacts>(
+        &SetupArgs {
+            name: init.clone(),
+            force: true,
+        },
+        dem_impacts::grains(),
+        dem_impacts::params(&case),
+        dem_impacts::dem_params(&case),
+        dem_impacts::walls(),
+    )?;
+    let report = run_dem::<Impacts>(&run_args(&init, &out), dem_impacts::walls(), &mut NoHooks)?;
+    let last = read_restart_all::<DVec3, DemParticle>(&out, report.last_output)?;
+    let (rebound, energy, sweep) = dem_impacts::outcomes(&last.particles, &case);
+    let e_pair = dem_impacts::pair_restitution(&case);
+    println!("DEM impacts (Chung & Ooi 2011), wall e = {e}, μ = {mu}, v = 0.4 m/s, d = 1 mm, dt = t_c/50");
+    println!(
+        "  head-on pair: rebound speed / impact speed {rebound:.6} (its e = {e_pair:.6}, error {:+.1e}); kinetic energy after / before {energy:.6} (e² = {:.6}, error {:+.1e})",
+        rebound - e_pair,
+        e_pair * e_pair,
+        energy - e_pair * e_pair
+    );
+    println!("  θ (°)  regime    v_t' (m/s)  rigid      ω'R (m/s)   rigid      rebound (°)  rigid");
+    let mut worst: f64 = 0.0;
+    for o in &sweep {
+        if o.sliding {
+            for (m, x) in [o.vt, o.spin, o.rebound_deg] {
+                worst = worst.max((m / x - 1.0).abs());
+            }
+        }
+        println!(
+            "  {:5.1}  {:8}  {:+.4e}  {:+.4e}  {:+.4e}  {:+.4e}  {:+7.2}      {:+7.2}",
+            o.theta_deg,
+            if o.sliding { "sliding" } else { "sticking" },
+            o.vt.0,
+            o.vt.1,
+            o.spin.0,
+            o.spin.1,
+            o.rebound_deg.0,
+            o.rebound_deg.1
+        );
+    }
+    let png = dir.join("dem_impacts_rebound.png");
+    let curve = |f: &dyn Fn(&dem_impacts::Oblique) -> f64| -> Vec<(f64, f64)> {
+        sweep.iter().map(|o| (o.theta_deg, f(o))).collect()
+    };
+    Plot {
+        title: format!("Oblique impacts e {e} mu {mu}"),
+        x_label: "incidence angle from the normal (deg)".into(),
+        y_label: "rebound angle (deg), spin wR/v x 100".into(),
+        log_x: false,
+        log_y: false,
+        series: vec![
+            Series::line(
+                "sphdem rebound angle",
+                curve(&|o| o.rebound_deg.0),
+                PALETTE[0],
+            ),
+            Series::line(
+                "rigid body rebound angle",
+                curve(&|o| o.rebound_deg.1),
+                PALETTE[1],
+            ),
+            Series::line(
+                "sphdem spin",
+                curve(&|o| 100.0 * o.spin.0 / 0.4),
+                PALETTE[2],
+            ),
+            Series::line(
+                "rigid body spin",
+                curve(&|o| 100.0 * o.spin.1 / 0.4),
+                PALETTE[3],
+            ),
+        ],
+    }
+    .write(&png)
+    .map_err(|err| DriverError::Usage(format!("{}: {err}", png.display())))?;
+    println!("  plot: {}", png.display());
+    let ok =
+        (rebound - e_pair).abs() < 1e-3 && (energy - e_pair * e_pair).abs() < 1e-3 && worst < 0.01;
+    println!(
+        "  {} (head-on e and energy within 1e-3; sliding impacts within {:.3} % of the rigid body, bound 1 %)",
+        if ok { "PASS" } else { "FAIL" },
+        100.0 * worst
+    );
+    Ok(ok)
 }

@@ -47,6 +47,9 @@ enum CaseName {
     /// A DEM sphere bouncing on a floor (projects/dem_bounce; validate)
     #[value(name = "dem_bounce")]
     DemBounce,
+    /// Head-on and oblique DEM impacts with friction (projects/dem_impacts; validate)
+    #[value(name = "dem_impacts")]
+    DemImpacts,
     /// 28 224 frictional grains settling onto a floor (projects/dem_settling; bench)
     #[value(name = "dem_settling")]
     DemSettling,
@@ -68,9 +71,13 @@ enum Command {
         /// of the first five apexes)
         #[arg(long, default_value_t = 0.02)]
         bound: f64,
-        /// Coefficient of restitution (dem_bounce)
-        #[arg(long, default_value_t = 0.5)]
-        restitution: f64,
+        /// Coefficient of restitution (dem_bounce; default 0.5; dem_impacts: of the wall impacts,
+        /// default 1)
+        #[arg(long)]
+        restitution: Option<f64>,
+        /// Coulomb friction coefficient (dem_impacts)
+        #[arg(long, default_value_t = 0.3)]
+        friction: f64,
     },
     /// Run time against error over a list of resolutions
     Bench {
@@ -572,10 +579,15 @@ fn main() {
             dir,
             bound,
             restitution,
+            friction,
         } => match case {
             CaseName::TaylorGreen => validate(*nx, dir, *bound),
             CaseName::DemBounce => {
-                dem::validate_bounce(*restitution, &dir.join("dem_bounce"), *bound)
+                dem::validate_bounce(restitution.unwrap_or(0.5), &dir.join("dem_bounce"), *bound)
+            }
+            CaseName::DemImpacts => {
+                let e = restitution.unwrap_or(dem_impacts::custom_constants::RESTITUTION);
+                dem::validate_impacts(e, *friction, &dir.join("dem_impacts"))
             }
             CaseName::DemSettling => Err(DriverError::Usage(
                 "dem_settling is the speed case: use `sphdem bench dem_settling`".into(),
@@ -598,16 +610,16 @@ fn main() {
                 dem::bench_settling(*maxtime, *layers, &dir.join("dem_settling"))
             }
             CaseName::TaylorGreen => bench(nx, *hfac, dir),
-            CaseName::DemBounce => Err(DriverError::Usage(
-                "dem_bounce is a validation case: use `sphdem validate dem_bounce`".into(),
+            CaseName::DemBounce | CaseName::DemImpacts => Err(DriverError::Usage(
+                "dem_bounce and dem_impacts are validation cases: use `sphdem validate`".into(),
             )),
         },
         Command::Scale {
-            case: CaseName::DemBounce | CaseName::DemSettling,
+            case: CaseName::DemBounce | CaseName::DemImpacts | CaseName::DemSettling,
             ..
         }
         | Command::Stress {
-            case: CaseName::DemBounce | CaseName::DemSettling,
+            case: CaseName::DemBounce | CaseName::DemImpacts | CaseName::DemSettling,
             ..
         } => Err(DriverError::Usage(
             "scale and stress run taylor_green only".into(),
