@@ -5,17 +5,33 @@ use crate::data::ParticleData;
 use crate::vector::Vector;
 
 /// Code a project inserts into the step (the seed's `CcustomSimBase`). Every method does nothing by
-/// default. The order within a step is before_start, start, before_middle, middle, before_end, end,
-/// after_end (original-behaviour.md section 2.6). The time is `data.globals.time`.
+/// default. The order within a step is before_start, drift, before_middle, forces, after_forces,
+/// kick, before_end, end, after_end (original-behaviour.md section 2.6;
+/// [`crate::integrator::Simulation::step`]). The time is `data.globals.time`. A hook that changes
+/// owners' fields leaves the ghosts stale until the next refresh, which the next stage does;
+/// [`ParticleData::sync_ghosts`] refreshes them at once.
 pub trait CustomSim<V: Vector> {
-    /// Before the first half drift.
+    /// Before the first half drift: the state at the end of the last step (t = t_n), as
+    /// after_end left it.
     fn before_start(&mut self, _data: &mut ParticleData<V>) {}
-    /// Before the midpoint force evaluation; body forces added here (to `f` and `ff`) act on the
-    /// fluid's kick.
+    /// After the half drift (t = t_n + δ0/2), before the forces: `f` and its parts are zero;
+    /// positions have moved, so ghosts are stale and lists may not hold until the forces stage
+    /// refreshes them. Body forces added here (to `f` and `ff`) act on the kick and enter the
+    /// acceleration limit of the timestep.
     fn before_middle(&mut self, _data: &mut ParticleData<V>) {}
-    /// Before the second half drift.
+    /// Between the force sums and the kick (t = t_n + δ0/2): `fp`, `fv` hold this step's
+    /// pressure and viscous accelerations and `f` their sum with what before_middle added; ghosts
+    /// are in step with their owners' midpoint positions and the lists are valid. Accelerations
+    /// added to `f` here act on this kick (body and coupling forces belong here) but do not
+    /// enter this step's timestep limit.
+    fn after_forces(&mut self, _data: &mut ParticleData<V>) {}
+    /// After the kick, before the second half drift: v is the new velocity, `globals.dt` the new
+    /// timestep δ1; ghosts carry the old velocities.
     fn before_end(&mut self, _data: &mut ParticleData<V>) {}
-    /// After the step.
+    /// After the step (t = t_{n+1}): positions, velocities and densities of the owners are
+    /// final; the lists are valid for the positions; ghosts hold their owners' state from the end
+    /// stage's refresh, before the density update (with `PARTICLE_SHIFTING` they are refreshed
+    /// after the shift and are in step).
     fn after_end(&mut self, _data: &mut ParticleData<V>) {}
     /// The velocity written to output files for a particle at `r` (applied to outputs only,
     /// never to the state; the original defined but never called it).

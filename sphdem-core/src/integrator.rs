@@ -138,13 +138,22 @@ impl<S: Scheme> Simulation<S> {
         &self.data.globals
     }
 
-    /// One full step with the user's hooks.
+    /// One full step with the user's hooks, as a schedule of named stages (DESIGN.md, "Species
+    /// and stages"); each hook sits at a stage boundary and states what it may rely on
+    /// ([`CustomSim`]):
+    ///
+    /// before_start → **drift** (½ drift, predictor, ρ half update, forces zeroed) →
+    /// before_middle → **forces** (refresh, EOS, pressure and viscous sums, timestep) →
+    /// after_forces → **kick** → before_end → **end** (½ drift, refresh, continuity, shifting) →
+    /// after_end.
     pub fn step(&mut self, hooks: &mut impl CustomSim<S::V>) -> Result<(), SimError> {
         let t0 = Instant::now();
         hooks.before_start(&mut self.data);
         self.start();
         hooks.before_middle(&mut self.data);
-        self.middle()?;
+        let dt_force = self.forces()?;
+        hooks.after_forces(&mut self.data);
+        self.kick(dt_force);
         hooks.before_end(&mut self.data);
         self.end()?;
         hooks.after_end(&mut self.data);
@@ -182,11 +191,19 @@ impl<S: Scheme> Simulation<S> {
         self.data.globals.time += half;
     }
 
-    /// Rebuild, midpoint forces, new timestep, kick.
-    fn middle(&mut self) -> Result<(), SimError> {
+    /// The forces stage: rebuild, midpoint forces; returns this rank's timestep limit.
+    fn forces(&mut self) -> Result<f64, SimError> {
         self.timed_rebuild()?;
         let t0 = Instant::now();
         let dt_force = self.compute_forces();
+        self.data.globals.timers.force += t0.elapsed().as_secs_f64();
+        Ok(dt_force)
+    }
+
+    /// The kick stage: the new timestep (agreed on all ranks) and the kick with the midpoint
+    /// accelerations.
+    fn kick(&mut self, dt_force: f64) {
+        let t0 = Instant::now();
         let g = &self.data.globals;
         let p = &self.params;
         let dt = self.data.halo().min_all(dt_force).min(p.output_interval());
@@ -200,7 +217,6 @@ impl<S: Scheme> Simulation<S> {
         });
         self.data.globals.dt = dt;
         self.data.globals.timers.force += t0.elapsed().as_secs_f64();
-        Ok(())
     }
 
     /// Second half drift, rebuild, continuity (and the shifting sums, from the same neighbours),

@@ -76,3 +76,39 @@ fn momentum_conserved_2d_wendland_monaghan_anticlumping() {
 fn momentum_conserved_3d_cubic_morris() {
     check::<Cubic3d>(8, 40);
 }
+
+/// A uniform acceleration added in `after_forces` (between the force sums and the kick) acts on
+/// every kick: the momentum grows by M a t exactly as the pair forces cancel.
+struct Push(DVec2);
+impl CustomSim<DVec2> for Push {
+    fn after_forces(&mut self, data: &mut ParticleData<DVec2>) {
+        let a = self.0;
+        for p in data.locals_mut() {
+            p.f += a;
+        }
+    }
+}
+
+#[test]
+fn a_body_force_added_after_the_force_sums_acts_on_the_kick() {
+    let (ps, params) = case::<DVec2>(24);
+    let mass: f64 = ps.iter().map(|p| p.mass).sum();
+    let m0 = momentum(&ps);
+    let halo = SerialHalo::new(params.boundaries::<DVec2>());
+    let mut sim =
+        Simulation::<Wendland2d>::new(ps, params, Globals::default(), Box::new(halo)).unwrap();
+    let a = DVec2::new(0.3, -0.1);
+    let mut hooks = Push(a);
+    for _ in 0..50 {
+        sim.step(&mut hooks).unwrap();
+    }
+    // step n kicks by (δ_{n−1} + δ_n)/2 and advances the clock by the same (δ_{n−1}/2 at the
+    // start, δ_n/2 at the end): the kicks add up to the time
+    let t_kick = sim.globals().time;
+    let expected = m0 + a * (mass * t_kick);
+    let got = momentum(sim.data.locals());
+    assert!(
+        (got - expected).length() < 1e-12 * (mass * a.length() * t_kick),
+        "{got} vs {expected}"
+    );
+}
