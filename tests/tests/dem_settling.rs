@@ -80,7 +80,10 @@ fn grains_are_kept_and_stay_above_the_floor() {
         touching > n / 4,
         "only {touching} grains in contact at once"
     );
-    // the box is periodic in x and y: every grain is inside it
+    // the box is periodic in x and y: after a rebuild (which wraps the grains that drifted
+    // across a face since the last one) every grain is inside it
+    sim.data.rebuild().unwrap();
+    let ps = sim.data.locals();
     let w = sim.params.rmax[0];
     assert!(ps
         .iter()

@@ -27,13 +27,18 @@ fn run_args(init: &str, out: &str) -> RunArgs {
     }
 }
 
-/// The first five apexes of the bouncing sphere at restitution `e`: the relative error of each
-/// against the reference; PASS when all are within `bound`.
-pub fn validate_bounce(e: f64, dir: &Path, bound: f64) -> Result<bool, DriverError> {
+/// The first five apexes of the bouncing sphere at restitution `e` (fewer where the sphere
+/// comes to rest sooner) against e^(2n) h0 and the reference with gravity in contact; PASS when
+/// every bounce's restitution √(h_n/h_(n−1)) is within 1e-3 of the reference's.
+pub fn validate_bounce(e: f64, dir: &Path) -> Result<bool, DriverError> {
     std::fs::create_dir_all(dir)
         .map_err(|err| DriverError::Usage(format!("{}: {err}", dir.display())))?;
+    // long enough for five bounces: the fall t0 = √(2 h0/g), then flights of 2 eⁿ t0
+    let t0 = (2.0 * dem_bounce::custom_constants::DROP_HEIGHT / 9.81).sqrt();
+    let flights: f64 = (1..=5).map(|n| 2.0 * e.powi(n)).sum();
     let case = dem_bounce::Case {
         restitution: e,
+        maxtime: (t0 * (1.0 + flights) * 1.05).max(dem_bounce::custom_constants::MAXTIME),
         ..Default::default()
     };
     let init = dir.join("bounce").to_string_lossy().into_owned();
@@ -50,31 +55,37 @@ pub fn validate_bounce(e: f64, dir: &Path, bound: f64) -> Result<bool, DriverErr
     )?;
     let mut apexes = Apexes::default();
     let report = run_dem::<Bounce>(&run_args(&init, &out), dem_bounce::walls(), &mut apexes)?;
-    let n = 5;
-    if apexes.apexes.len() < n {
+    // five apexes, or as many as the reference has before the sphere comes to rest
+    let reference = reference_apexes(&case, 5);
+    let n = reference.len();
+    if apexes.apexes.len() < n || n < 2 {
         return Err(DriverError::Usage(format!(
-            "only {} bounces by t = {}; raise --maxtime",
+            "{} bounces by t = {} ({} expected); raise --maxtime",
             apexes.apexes.len(),
-            case.maxtime
+            case.maxtime,
+            n
         )));
     }
-    let reference = reference_apexes(&case, n);
     println!("DEM bounce, e = {e}, d = 1 mm, h0 = 10 d, t_c = 1e-4 s, dt = t_c/50");
     println!(
-        "  apex   t (s)     gap (m)      e^(2n) h0    error    with gravity in contact   error"
+        "  apex   t (s)     gap (m)      e^(2n) h0    error     reference   error     bounce e    reference e"
     );
     let mut worst: f64 = 0.0;
+    let h0 = dem_bounce::custom_constants::DROP_HEIGHT;
+    let (mut last, mut last_ref) = (h0, h0);
     for (k, (t, h)) in apexes.apexes.iter().take(n).enumerate() {
         let rigid = exact_apex(e, k + 1);
-        let err = h / reference[k] - 1.0;
-        worst = worst.max(err.abs());
+        // the restitution of this bounce, from the apexes before and after it
+        let (e_k, e_ref) = ((h / last).sqrt(), (reference[k] / last_ref).sqrt());
+        worst = worst.max((e_k - e_ref).abs());
         println!(
-            "  {:>4}  {t:.5}  {h:.5e}  {rigid:.5e}  {:+.3} %  {:.5e}               {:+.3} %",
+            "  {:>4}  {t:.5}  {h:.5e}  {rigid:.5e}  {:+.3} %  {:.5e}  {:+.3} %  {e_k:.6}    {e_ref:.6}",
             k + 1,
             100.0 * (h / rigid - 1.0),
             reference[k],
-            100.0 * err
+            100.0 * (h / reference[k] - 1.0),
         );
+        (last, last_ref) = (*h, reference[k]);
     }
     println!(
         "  {} steps in {:.2} s; files in {}",
@@ -82,12 +93,10 @@ pub fn validate_bounce(e: f64, dir: &Path, bound: f64) -> Result<bool, DriverErr
         report.step_seconds,
         dir.display()
     );
-    let ok = worst <= bound;
+    let ok = worst < 1e-3;
     println!(
-        "  {} (largest error {:.3} % against the reference, bound {:.1} %)",
+        "  {} (largest error of a bounce's restitution against the reference {worst:.1e}, bound 1e-3)",
         if ok { "PASS" } else { "FAIL" },
-        100.0 * worst,
-        100.0 * bound
     );
     Ok(ok)
 }

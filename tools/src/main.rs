@@ -67,8 +67,7 @@ enum Command {
         /// Directory for the run's files and the plot
         #[arg(long, default_value = "validation")]
         dir: PathBuf,
-        /// Largest acceptable relative error (Taylor–Green: of max|v| at the end; dem_bounce:
-        /// of the first five apexes)
+        /// Largest acceptable relative error of max|v| at the end (Taylor–Green)
         #[arg(long, default_value_t = 0.02)]
         bound: f64,
         /// Coefficient of restitution (dem_bounce; default 0.5; dem_impacts: of the wall impacts,
@@ -583,7 +582,7 @@ fn main() {
         } => match case {
             CaseName::TaylorGreen => validate(*nx, dir, *bound),
             CaseName::DemBounce => {
-                dem::validate_bounce(restitution.unwrap_or(0.5), &dir.join("dem_bounce"), *bound)
+                dem::validate_bounce(restitution.unwrap_or(0.5), &dir.join("dem_bounce"))
             }
             CaseName::DemImpacts => {
                 let e = restitution.unwrap_or(dem_impacts::custom_constants::RESTITUTION);

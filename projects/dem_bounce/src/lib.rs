@@ -126,7 +126,8 @@ pub fn exact_apex(e: f64, n: usize) -> f64 {
 /// The apexes of the same sphere with gravity acting during each contact too (which the
 /// rigid-body e^(2n) h0 ignores: it lowers each rebound by about g t_c): every impact integrated
 /// with RK4 at t_c/20 000 on m δ̈ = −k δ − γ δ̇ + m g while δ > 0, from the impact speed
-/// √(2 g h) of the previous apex. The first `n` apexes' gaps.
+/// √(2 g h) of the previous apex. The first `n` apexes' gaps, fewer if the sphere comes to rest
+/// on the floor (does not leave it within 20 t_c) before the n-th.
 pub fn reference_apexes(case: &Case, n: usize) -> Vec<f64> {
     let p = dem_params(case);
     let (k, gamma, m, g) = (p.law.k, p.law.gamma, DEM_MIN_REDUCED_MASS, -GRAVITY.z);
@@ -137,7 +138,8 @@ pub fn reference_apexes(case: &Case, n: usize) -> Vec<f64> {
     for _ in 0..n {
         // δ = overlap, δ̇ > 0 while approaching
         let (mut d, mut v) = (0.0, (2.0 * g * h).sqrt());
-        loop {
+        let mut left = false;
+        for _ in 0..400_000 {
             let k1 = (v, accel(d, v));
             let k2 = (
                 v + 0.5 * dt * k1.1,
@@ -156,9 +158,13 @@ pub fn reference_apexes(case: &Case, n: usize) -> Vec<f64> {
                 // back to the surface: interpolate the exit speed
                 let f = d / (d - d1);
                 v += f * (v1 - v);
+                left = true;
                 break;
             }
             (d, v) = (d1, v1);
+        }
+        if !left {
+            break;
         }
         h = v * v / (2.0 * g);
         out.push(h);

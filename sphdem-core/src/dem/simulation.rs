@@ -152,10 +152,15 @@ impl<S: DemScheme> DemSimulation<S> {
         };
         sim.check_time_step()?;
         sim.data.rebuild()?;
-        // a run continued from a later restart holds contacts: only the initial state is checked
+        // a run continued from a later restart holds contacts and its accelerations: only the
+        // initial state is checked, and given the accelerations a(0) of its positions and
+        // velocities, which the first half kick needs
         if sim.data.globals.step == 0 {
             let overlap = sim.first_overlap();
             sim.data.halo().agree(overlap)?;
+            let dt = sim.dem.dt;
+            sim.contact_forces(dt)?;
+            sim.data.sync_ghosts();
         }
         sim.data.globals.dt = sim.dem.dt;
         Ok(sim)
