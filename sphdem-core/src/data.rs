@@ -24,6 +24,7 @@ pub struct ParticleData<V: Vector, P: Species<V> = Particle<V>> {
     skin: f64,
     scratch: Vec<P>,
     support: f64,
+    ghost_margin: f64,
     halo: Box<dyn Halo<V, P>>,
     /// The global variables (time, step, dt, ...), passed to every user closure.
     pub globals: Globals,
@@ -47,9 +48,17 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
             skin: 0.0,
             scratch: Vec::new(),
             support,
+            ghost_margin: 0.0,
             halo,
             globals,
         }
+    }
+
+    /// Make ghosts at least `margin` deep from the next rebuild on (the lists keep their own
+    /// radius): what a cross-species sum over these particles with a larger radius than their
+    /// own cutoff needs, e.g. the DEM grains seen by the fluid within the coupling radius.
+    pub fn set_ghost_margin(&mut self, margin: f64) {
+        self.ghost_margin = margin;
     }
 
     /// The particles this rank owns.
@@ -405,7 +414,8 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         let reach = self.support * hmax + self.skin;
         let (lower, upper) = self.halo.sub_domain();
         // Ghosts come from the face neighbours only, so a sub-domain must be wider than the reach.
-        let narrow = (0..V::NDIM).find(|&d| reach >= upper.get(d) - lower.get(d));
+        let margin = reach.max(self.ghost_margin);
+        let narrow = (0..V::NDIM).find(|&d| margin >= upper.get(d) - lower.get(d));
         let fits = match narrow {
             None => Ok(()),
             Some(d) => {
@@ -416,13 +426,13 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
                     "use more particles or a smaller HFAC"
                 };
                 Err(SimError::Config(format!(
-                    "the kernel support plus skin ({reach:.4e}) is not smaller than the sub-domain \
+                    "the kernel support plus skin, or the ghost margin ({margin:.4e}), is not smaller than the sub-domain \
                      along axis {d} ({width:.4e}); {hint}"
                 )))
             }
         };
         self.halo.agree(fits)?;
-        let pad = V::from_slice(&[reach; 3]);
+        let pad = V::from_slice(&[margin; 3]);
         self.grid.reshape(lower - pad, upper + pad, reach);
 
         // sort the locals by cell, then by tag
@@ -440,7 +450,7 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         std::mem::swap(&mut self.particles, &mut self.scratch);
 
         let t0 = Instant::now();
-        self.halo.make_ghosts(&mut self.particles, reach);
+        self.halo.make_ghosts(&mut self.particles, margin);
         self.globals.timers.halo += t0.elapsed().as_secs_f64();
         let ps = &self.particles;
         self.grid
@@ -462,6 +472,6 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
 /// every sum adds the same terms in the same order on any number of threads and ranks, and the
 /// results are bit-identical whatever the decomposition.
 #[inline(always)]
-fn canonical<V: Vector, P: Species<V>>(p: &P) -> (u64, [u64; 3]) {
+pub(crate) fn canonical<V: Vector, P: Species<V>>(p: &P) -> (u64, [u64; 3]) {
     (p.tag(), p.position().to_xyz().map(f64::to_bits))
 }

@@ -278,6 +278,30 @@ impl VerletLists {
         point: impl Fn(usize) -> V + Sync,
         radius: f64,
     ) {
+        self.build_from::<V, true>(grid, n, point, radius);
+    }
+
+    /// Build the lists of `n` points of another set (another species) from the filled `grid`:
+    /// all entries within `radius` of point i, in the grid's order.
+    pub fn build_cross<V: Vector>(
+        &mut self,
+        grid: &CellGrid<V>,
+        n: usize,
+        point: impl Fn(usize) -> V + Sync,
+        radius: f64,
+    ) {
+        self.build_from::<V, false>(grid, n, point, radius);
+    }
+
+    /// The lists of `n` points within `radius` among the entries of `grid`; with `SAME` the
+    /// points are the grid's own, and entry i is not a candidate of point i.
+    fn build_from<V: Vector, const SAME: bool>(
+        &mut self,
+        grid: &CellGrid<V>,
+        n: usize,
+        point: impl Fn(usize) -> V + Sync,
+        radius: f64,
+    ) {
         let r2max = F64x2::splat(radius * radius);
         self.fill(grid.entries.len(), &mut vec![(); n], |i, list| {
             let r = point(i);
@@ -291,7 +315,7 @@ impl VerletLists {
                         let near = dr.dot(dr).lanes_below(r2max);
                         for k in 0..2 {
                             slots[*kept] = e[k].index;
-                            let other = e[k].index as usize != i;
+                            let other = !SAME || e[k].index as usize != i;
                             *kept += usize::from(near[k] && other && keep[k]);
                         }
                     })
