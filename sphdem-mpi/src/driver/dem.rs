@@ -3,7 +3,7 @@
 //! `.pvd`) and restarts on the schedule of MAXTIME/OUTSTEP, on any number of MPI ranks (the box
 //! split as for the fluid; the grains migrate and have ghosts through their own halo).
 
-use super::run::check_names;
+use super::run::{agreed_over, check_names};
 use super::{join_thread_pool, DriverError, Processes, Progress, RunArgs, SetupArgs};
 use crate::decomposition::owner;
 use glam::DVec3;
@@ -164,20 +164,6 @@ fn start_dem<S: DemScheme>(
     Ok((sim, split))
 }
 
-/// Make a rank's file operation collective (see `run`'s `agreed`).
-fn agreed<S: DemScheme, T>(
-    sim: &DemSimulation<S>,
-    result: Result<T, DriverError>,
-) -> Result<T, DriverError> {
-    let verdict = sim
-        .data
-        .halo()
-        .agree(result.as_ref().map(|_| ()).map_err(|_| SimError::OtherRank));
-    let value = result?;
-    verdict?;
-    Ok(value)
-}
-
 fn run_dem_on<S: DemScheme>(
     processes: &Processes,
     args: &RunArgs,
@@ -211,7 +197,7 @@ fn run_dem_on<S: DemScheme>(
         let t0 = Instant::now();
         let restart = out % sim.params.restart_every_n_steps.max(1) == 0 || next >= maxtime - eps;
         let written = write_dem_files(&sim, &args.output, rank, ranks, restart, &mut series);
-        agreed(&sim, written)?;
+        agreed_over(sim.data.halo(), written)?;
         if restart {
             // a run restarted from this file starts with a full rebuild at these positions;
             // rebuilding here too keeps this run's sums in the order of the restarted one

@@ -6,11 +6,13 @@ use crate::decomposition::{owner, split_domain};
 use sphdem_core::diagnostics::{summarise, summarise_local};
 use sphdem_core::error::SimError;
 use sphdem_core::globals::Globals;
+use sphdem_core::halo::Halo;
 use sphdem_core::hooks::{CustomOutput, CustomSim};
 use sphdem_core::params::Params;
 use sphdem_core::particle::Particle;
 use sphdem_core::prelude::Simulation;
 use sphdem_core::scheme::Scheme;
+use sphdem_core::species::Species;
 use sphdem_core::vector::Vector;
 use sphdem_io::globals_file::GlobalsFile;
 use sphdem_io::restart::{add_restart_pieces, read_restart, write_restart, Restart};
@@ -138,10 +140,15 @@ fn agreed<S: Scheme, T>(
     sim: &Simulation<S>,
     result: Result<T, DriverError>,
 ) -> Result<T, DriverError> {
-    let verdict = sim
-        .data
-        .halo()
-        .agree(result.as_ref().map(|_| ()).map_err(|_| SimError::OtherRank));
+    agreed_over(sim.data.halo(), result)
+}
+
+/// [`agreed`] over the halo of any species.
+pub(super) fn agreed_over<V: Vector, P: Species<V>, T>(
+    halo: &dyn Halo<V, P>,
+    result: Result<T, DriverError>,
+) -> Result<T, DriverError> {
+    let verdict = halo.agree(result.as_ref().map(|_| ()).map_err(|_| SimError::OtherRank));
     let value = result?;
     verdict?;
     Ok(value)
