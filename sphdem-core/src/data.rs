@@ -54,8 +54,8 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         }
     }
 
-    /// Make ghosts at least `margin` deep from the next rebuild on (the lists keep their own
-    /// radius): what a cross-species sum over these particles with a larger radius than their
+    /// Make ghosts at least `margin` deep (plus the Verlet skin, so that they hold while the lists
+    /// do) from the next rebuild on (the lists keep their own radius): what a cross-species sum over these particles with a larger radius than their
     /// own cutoff needs, e.g. the DEM grains seen by the fluid within the coupling radius.
     pub fn set_ghost_margin(&mut self, margin: f64) {
         self.ghost_margin = margin;
@@ -414,7 +414,8 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         let reach = self.support * hmax + self.skin;
         let (lower, upper) = self.halo.sub_domain();
         // Ghosts come from the face neighbours only, so a sub-domain must be wider than the reach.
-        let margin = reach.max(self.ghost_margin);
+        // the ghosts of a deeper margin get the same skin, so they hold until the next rebuild
+        let margin = reach.max(self.ghost_margin + self.skin);
         let narrow = (0..V::NDIM).find(|&d| margin >= upper.get(d) - lower.get(d));
         let fits = match narrow {
             None => Ok(()),

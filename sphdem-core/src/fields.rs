@@ -13,7 +13,7 @@ use crate::vector::Vector;
 /// How a field maps through a halo face ([`Transform`]).
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum Role {
-    /// The identifier: unchanged, written as UInt64.
+    /// The identifier: unchanged (UInt64 in restarts, Int64 in outputs).
     Tag,
     /// The particle kind (`iam`): unchanged, written as Int32.
     Kind,

@@ -255,3 +255,25 @@ fn bad_input_is_refused_with_one_line_naming_it() {
     );
     assert!(!msg.contains('\n'));
 }
+
+/// A grain placed exactly touching the floor, at rest, under gravity: the contact starts with
+/// δ = 0 and v_n = 0 (0/0 in the contact fraction) and must settle at the static overlap mg/k.
+#[test]
+fn a_grain_resting_exactly_on_the_floor_settles_at_the_static_overlap() {
+    let g = DemParticle::sphere(1, DVec3::new(0.0, 0.0, R), DVec3::ZERO, R, RHO);
+    let p = DemParams {
+        gravity: DVec3::new(0.0, 0.0, -9.81),
+        ..params(0.5, mass(), 0.3)
+    };
+    let k = p.law.k;
+    let mut s = sim(vec![g], p, vec![Wall::plane(DVec3::ZERO, DVec3::Z)]);
+    for _ in 0..2000 {
+        s.step(&mut NoHooks).unwrap();
+    }
+    let overlap = R - s.data.locals()[0].r.z;
+    let static_overlap = mass() * 9.81 / k;
+    assert!(
+        (overlap / static_overlap - 1.0).abs() < 1e-3,
+        "{overlap} vs {static_overlap}"
+    );
+}

@@ -28,10 +28,16 @@ pub trait LawConstants: NormalLaw {
 /// The fraction of the kick interval [t − Δt/2, t + Δt/2] during which a contact of overlap δ
 /// and normal velocity v_n (δ̇ = −v_n) lasts, with δ linear in time over the interval:
 /// w = clamp(½ + δ/(|v_n| Δt), 0, 1). It is 1 once the contact is more than half a step old and
-/// more than half a step from its end.
+/// more than half a step from its end; at rest (v_n = 0) it is 1 in contact and 0 otherwise.
 #[inline(always)]
 pub fn contact_fraction(overlap: f64, vn: f64, dt: f64) -> f64 {
-    (0.5 + overlap / (vn.abs() * dt)).clamp(0.0, 1.0)
+    let w = 0.5 + overlap / (vn.abs() * dt);
+    // 0/0 at rest and touching exactly: no force either way
+    if w.is_nan() {
+        0.0
+    } else {
+        w.clamp(0.0, 1.0)
+    }
 }
 
 fn need(get: &dyn Fn(&str) -> Option<f64>, name: &'static str) -> Result<f64, String> {
@@ -124,7 +130,8 @@ pub struct DemParams<L: LawConstants> {
     pub friction: Coulomb,
     /// Rolling resistance (used with `DemScheme::ROLLING`).
     pub rolling: RollingResistance,
-    /// The DEM time step (t_c/50 by default).
+    /// The DEM time step (projects set t_c/50 unless a comparison fixes it; above t_c/10 it is
+    /// refused).
     pub dt: f64,
     /// Gravity g, added to every grain's acceleration.
     pub gravity: DVec3,

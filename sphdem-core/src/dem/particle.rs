@@ -106,7 +106,7 @@ declare_fields! {
         r: Position,
         v: Velocity,
         omega: Axial,
-        f: Velocity,
+        f: Displacement,
         torque: Axial,
         radius: Plain,
         mass: Plain,

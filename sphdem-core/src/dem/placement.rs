@@ -102,16 +102,17 @@ fn place_randomly(
     let mut grid: HashMap<glam::IVec3, Vec<usize>> = HashMap::new();
     let mut out: Vec<DemParticle> = Vec::with_capacity(n);
     let attempts = 1000 * n as u64 + 1000;
-    let mut key = grains.first_tag.wrapping_mul(0x9E37_79B9);
+    let first = grains.first_tag.wrapping_mul(0x9E37_79B9);
+    let mut tried = 0;
     while out.len() < n {
-        if key >= attempts + grains.first_tag.wrapping_mul(0x9E37_79B9) {
+        if tried >= attempts {
             return Err(TooDense {
                 wanted: n,
                 placed: out.len(),
             });
         }
-        let r = point(key);
-        key += 1;
+        let r = point(first.wrapping_add(tried));
+        tried += 1;
         let c = cell(r);
         let clear = (-1..=1).all(|dz| {
             (-1..=1).all(|dy| {
@@ -142,7 +143,7 @@ pub fn add_random_dem_particles(
     let n = ((1.0 - porosity) * size.x * size.y * size.z / grains.volume()).round() as usize;
     let inner = size - DVec3::splat(2.0 * grains.radius);
     place_randomly(grains, n, |key| {
-        let u = |axis: u64| 0.5 * (1.0 + unit_deviate(3 * key + axis));
+        let u = |axis: u64| 0.5 * (1.0 + unit_deviate(key.wrapping_mul(3).wrapping_add(axis)));
         min + DVec3::splat(grains.radius) + inner * DVec3::new(u(0), u(1), u(2))
     })
 }
@@ -158,7 +159,7 @@ pub fn add_random_dem_particles_cyl(
 ) -> Result<Vec<DemParticle>, TooDense> {
     let (rr, hh) = (radius - grains.radius, height - 2.0 * grains.radius);
     place_randomly(grains, n, |key| {
-        let u = |axis: u64| 0.5 * (1.0 + unit_deviate(3 * key + axis));
+        let u = |axis: u64| 0.5 * (1.0 + unit_deviate(key.wrapping_mul(3).wrapping_add(axis)));
         // uniform in the disc: radius ∝ √u
         let (s, phi) = (rr * u(0).sqrt(), 2.0 * std::f64::consts::PI * u(1));
         origin + DVec3::new(s * phi.cos(), s * phi.sin(), grains.radius + hh * u(2))

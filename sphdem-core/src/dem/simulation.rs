@@ -139,6 +139,20 @@ impl<S: DemScheme> DemSimulation<S> {
         halo: Box<dyn Halo<DVec3, DemParticle>>,
     ) -> Result<Self, SimError> {
         params.validate()?;
+        if let Some(face) = (0..6).find(|&f| !params.periodic[f / 2] && params.ghost[f] != 0) {
+            return Err(SimError::Config(format!(
+                "GHOST[{face}] = {} makes a mirror face, which DEM grains cannot use (a grain \
+                 would touch its own image); set it to 0 and declare a Wall::plane there",
+                params.ghost[face]
+            )));
+        }
+        if let Some(g) = grains.iter().find(|g| g.tag >= WALL_TAG) {
+            return Err(SimError::Config(format!(
+                "grain tag {} is reserved for walls in the contact history (tags from {WALL_TAG} \
+                 up); number the grains below it",
+                g.tag
+            )));
+        }
         // the law's reach for equal radii, and 5 % more: a contact that begins within the
         // coming half step is seen (see `LawConstants::step_force`)
         let support = 1.05 * dem.law.reach(1.0, 1.0);
@@ -250,6 +264,11 @@ impl<S: DemScheme> DemSimulation<S> {
     /// Sub-step the DEM stage over `interval` (a fluid step): n = ⌈interval/DEM_DT⌉ steps of
     /// interval/n, each at most DEM_DT, so the contact resolution never follows the fluid's step.
     pub fn advance(&mut self, interval: f64, hooks: &mut impl DemHooks) -> Result<(), SimError> {
+        if !(interval.is_finite() && interval > 0.0) {
+            return Err(SimError::Config(format!(
+                "a DEM stage cannot advance by {interval}: the interval must be a positive number"
+            )));
+        }
         let n = (interval / self.dem.dt).ceil().max(1.0) as u64;
         let dt = interval / n as f64;
         for _ in 0..n {
@@ -386,12 +405,13 @@ impl<S: DemScheme> DemSimulation<S> {
         Ok(())
     }
 
-    /// `DEM_BLOCK`: every grain takes the mean acceleration of all (summed over the ranks) and
-    /// no rotation, so the grains move as one rigid block.
+    /// `DEM_BLOCK`: every moving grain takes the mean acceleration of all (summed over the ranks)
+    /// and no rotation, so the grains move as one rigid block. The sum over ranks adds the ranks'
+    /// partial sums, so a block run is bit-identical on any number of threads but not of ranks.
     fn block_motion(&mut self) {
         let locals = self.data.locals();
         let mut sum = [0.0; 4];
-        for a in locals {
+        for a in locals.iter().filter(|a| a.iam == Kind::Dem) {
             sum[0] += a.f.x * a.mass;
             sum[1] += a.f.y * a.mass;
             sum[2] += a.f.z * a.mass;
@@ -399,7 +419,12 @@ impl<S: DemScheme> DemSimulation<S> {
         }
         self.data.halo().sum_all(&mut sum);
         let mean = DVec3::new(sum[0], sum[1], sum[2]) / sum[3];
-        for a in self.data.locals_mut() {
+        for a in self
+            .data
+            .locals_mut()
+            .iter_mut()
+            .filter(|a| a.iam == Kind::Dem)
+        {
             a.f = mean;
             a.torque = DVec3::ZERO;
         }

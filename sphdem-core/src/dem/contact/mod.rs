@@ -10,7 +10,8 @@
 //! Pair symmetry: [`Contact::between`] is written so that computing the pair from b's side gives
 //! bit-for-bit the negated n and v_t and the same δ and v_n; every law here is then exactly odd in
 //! (n, v_t, spring), so the forces gathered on a and on b are exactly equal and opposite, whatever
-//! order the pairs are visited in.
+//! order the pairs are visited in. (Across a periodic face each side sees the other's image,
+//! whose position is shifted by the box length, so there the negation holds to round-off.)
 
 mod hertz;
 mod linear;
