@@ -20,17 +20,23 @@ use sphdem_io::restart::{add_restart_pieces, read_restart, write_restart, Restar
 use sphdem_io::{naming, output, pvd, vtk};
 use std::time::Instant;
 
+/// The DEM constants a restart holds, or one line saying it is not a DEM restart.
+fn dem_params_of<S: DemScheme>(
+    restart: &Restart<DVec3, DemParticle>,
+) -> Result<DemParams<S::Law>, DriverError> {
+    DemParams::<S::Law>::from_fields(|n| restart.extra(n).map(<[f64]>::to_vec)).map_err(|name| {
+        DriverError::Usage(format!(
+            "the restart holds no DEM constant {name}; it was not written by a DEM project's setup"
+        ))
+    })
+}
+
 /// A DEM simulation of scheme `S` from the restart `restart`, with the project's walls.
 pub fn dem_simulation<S: DemScheme>(
     restart: Restart<DVec3, DemParticle>,
     walls: Vec<Wall>,
 ) -> Result<DemSimulation<S>, DriverError> {
-    let dem = DemParams::<S::Law>::from_fields(|n| restart.extra(n).map(<[f64]>::to_vec))
-        .map_err(|name| {
-            DriverError::Usage(format!(
-                "the restart holds no DEM constant {name}; it was not written by a DEM project's setup"
-            ))
-        })?;
+    let dem = dem_params_of::<S>(&restart)?;
     let halo = SerialHalo::new(restart.params.boundaries::<DVec3>());
     Ok(DemSimulation::new(
         restart.particles,
@@ -146,12 +152,7 @@ fn start_dem<S: DemScheme>(
     }
     let (mut restart, split) = input?;
     restart.globals.out_step = args.step;
-    let dem = DemParams::<S::Law>::from_fields(|n| restart.extra(n).map(<[f64]>::to_vec))
-        .map_err(|name| {
-            DriverError::Usage(format!(
-                "the restart holds no DEM constant {name}; it was not written by a DEM project's setup"
-            ))
-        })?;
+    let dem = dem_params_of::<S>(&restart)?;
     let halo = processes.halo::<DVec3, DemParticle>(restart.params.boundaries(), &split);
     let sim = DemSimulation::new(
         restart.particles,
