@@ -95,69 +95,54 @@ fn wrong_type(values: &Values, want: &str) -> String {
     format!("is {got}, not {want}")
 }
 
-impl<V: Vector> Value<V> for f64 {
-    const COMPONENTS: usize = 1;
-    fn empty() -> Values {
-        Values::F64(Vec::new())
-    }
-    #[inline(always)]
-    fn transform(&mut self, role: Role, t: &Transform<V>, drop: bool) {
-        if role == Role::Density && drop {
-            *self += t.dens_add;
-        }
-    }
-    #[inline(always)]
-    fn encode(&self, out: &mut Vec<u8>) {
-        out.extend_from_slice(&self.to_le_bytes());
-    }
-    #[inline(always)]
-    fn decode(&mut self, bytes: &mut &[u8]) {
-        *self = f64::from_le_bytes(take(bytes));
-    }
-    fn push(&self, values: &mut Values) {
-        if let Values::F64(v) = values {
-            v.push(*self);
-        }
-    }
-    fn read(&mut self, values: &Values, i: usize) -> Result<(), String> {
-        match values {
-            Values::F64(v) => {
-                *self = v[i];
-                Ok(())
+/// [`Value`] for a plain number stored as itself in a column of variant `$variant` (VTK type
+/// name `$name`), with an optional halo transform.
+macro_rules! number_value {
+    ($t:ty, $variant:ident, $name:literal $(, |$s:ident, $role:ident, $tr:ident, $drop:ident| $body:block)?) => {
+        impl<V: Vector> Value<V> for $t {
+            const COMPONENTS: usize = 1;
+            fn empty() -> Values {
+                Values::$variant(Vec::new())
             }
-            other => Err(wrong_type(other, "Float64")),
+            $(
+                #[inline(always)]
+                fn transform(&mut self, $role: Role, $tr: &Transform<V>, $drop: bool) {
+                    let $s = self;
+                    $body
+                }
+            )?
+            #[inline(always)]
+            fn encode(&self, out: &mut Vec<u8>) {
+                out.extend_from_slice(&self.to_le_bytes());
+            }
+            #[inline(always)]
+            fn decode(&mut self, bytes: &mut &[u8]) {
+                *self = <$t>::from_le_bytes(take(bytes));
+            }
+            fn push(&self, values: &mut Values) {
+                if let Values::$variant(v) = values {
+                    v.push(*self);
+                }
+            }
+            fn read(&mut self, values: &Values, i: usize) -> Result<(), String> {
+                match values {
+                    Values::$variant(v) => {
+                        *self = v[i];
+                        Ok(())
+                    }
+                    other => Err(wrong_type(other, $name)),
+                }
+            }
         }
-    }
+    };
 }
 
-impl<V: Vector> Value<V> for u64 {
-    const COMPONENTS: usize = 1;
-    fn empty() -> Values {
-        Values::U64(Vec::new())
+number_value!(f64, F64, "Float64", |x, role, t, drop| {
+    if role == Role::Density && drop {
+        *x += t.dens_add;
     }
-    #[inline(always)]
-    fn encode(&self, out: &mut Vec<u8>) {
-        out.extend_from_slice(&self.to_le_bytes());
-    }
-    #[inline(always)]
-    fn decode(&mut self, bytes: &mut &[u8]) {
-        *self = u64::from_le_bytes(take(bytes));
-    }
-    fn push(&self, values: &mut Values) {
-        if let Values::U64(v) = values {
-            v.push(*self);
-        }
-    }
-    fn read(&mut self, values: &Values, i: usize) -> Result<(), String> {
-        match values {
-            Values::U64(v) => {
-                *self = v[i];
-                Ok(())
-            }
-            other => Err(wrong_type(other, "UInt64")),
-        }
-    }
-}
+});
+number_value!(u64, U64, "UInt64");
 
 impl<V: Vector> Value<V> for Kind {
     const COMPONENTS: usize = 1;
