@@ -290,6 +290,42 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         );
     }
 
+    /// Apply `f(i, a, the neighbours of a)` to every local particle a (index i) in parallel, in
+    /// place, where the neighbours are entries of `packed` (filled by [`ParticleData::pack`]):
+    /// [`ParticleData::gather`] for sums whose result is most of a particle's state, such as the
+    /// DEM contact history, so nothing is copied back. `f` reads only `packed` and writes only
+    /// its own particle, so the result does not depend on the visiting order. Ghosts are not
+    /// refreshed. `f` returns true for a particle whose update failed; the lowest such index is
+    /// returned (the same on any number of threads).
+    pub fn update_from<Q, F>(&mut self, packed: &[Q], f: F) -> Option<usize>
+    where
+        Q: Located<V> + Sync,
+        F: Fn(usize, &mut P, Neighbours<'_, Q, V>) -> bool + Sync,
+    {
+        assert_eq!(
+            packed.len(),
+            self.particles.len(),
+            "one packed entry per particle"
+        );
+        let (lists, support) = (&self.lists, self.support);
+        self.particles[..self.n_local]
+            .par_iter_mut()
+            .enumerate()
+            .filter_map(|(i, a)| {
+                let q = &packed[i];
+                let near = Neighbours::new(
+                    lists,
+                    i,
+                    packed,
+                    q.position(),
+                    q.smoothing_length(),
+                    support,
+                );
+                f(i, a, near).then_some(i)
+            })
+            .min()
+    }
+
     /// The neighbours of packed entry `i` among its candidates in `lists`.
     #[inline(always)]
     fn neighbours_in<'a, Q: Located<V>>(

@@ -139,6 +139,17 @@ impl<V: Vector> Located<V> for Particle<V> {
 }
 
 impl<V: Vector> Species<V> for Particle<V> {
+    /// Every field of a fluid particle can change in a step (h, ρ, p, ...): a ghost refresh
+    /// copies it whole.
+    type Ghost = Self;
+    #[inline(always)]
+    fn ghost(&self) -> Self {
+        *self
+    }
+    #[inline(always)]
+    fn set_ghost(&mut self, g: &Self) {
+        *self = *g;
+    }
     #[inline(always)]
     fn tag(&self) -> u64 {
         self.tag

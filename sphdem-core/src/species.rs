@@ -12,6 +12,15 @@ use crate::vector::Vector;
 /// the container's support factor times the larger of the two reach lengths), and a soundness
 /// check of its state.
 pub trait Species<V: Vector>: Fields<V> + Located<V> {
+    /// The fields a step changes, which a ghost refresh ([`crate::halo::Halo::sync_ghosts`])
+    /// carries from each owner to its ghosts (mapped through the ghost's face, and only these
+    /// bytes on the wire under MPI). The other fields of a ghost are copied whole when the ghosts
+    /// are made, at each rebuild. `Self` when every field can change in a step.
+    type Ghost: Fields<V>;
+    /// The ghost state of this particle.
+    fn ghost(&self) -> Self::Ghost;
+    /// Take the ghost state `g` (of the owner, mapped through the face).
+    fn set_ghost(&mut self, g: &Self::Ghost);
     /// The unique identifier, conserved through migration and restarts.
     fn tag(&self) -> u64;
     /// `None` if the state is finite and physical, else what is wrong (for the blow-up error).

@@ -20,8 +20,11 @@ pub const NO_CONTACT: u64 = u64::MAX;
 pub const WALL_TAG: u64 = u64::MAX - 1024;
 
 /// One DEM grain. Forces and torques are stored as accelerations (per unit mass and per unit
-/// moment of inertia), as the seed stores every force.
+/// moment of inertia), as the seed stores every force. The fields a step reads and writes come
+/// first (`repr(C)`), so a pass over the grains touches the first three cache lines of each and
+/// not the contact history behind them.
 #[derive(Copy, Clone, Debug, PartialEq)]
+#[repr(C)]
 pub struct DemParticle {
     /// Unique identifier.
     pub tag: u64,
@@ -130,7 +133,45 @@ impl Located<DVec3> for DemParticle {
     }
 }
 
+/// What a step changes in a grain, and so what a ghost refresh carries from its owner: the
+/// motion. Radius, mass, inertia and kind are fixed between rebuilds; a ghost's contact history
+/// is never read (each grain sums its own contacts).
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+pub struct DemMotion {
+    /// Position of the centre.
+    pub r: DVec3,
+    /// Velocity.
+    pub v: DVec3,
+    /// Angular velocity ω.
+    pub omega: DVec3,
+    /// Acceleration F/m.
+    pub f: DVec3,
+    /// Angular acceleration T/I.
+    pub torque: DVec3,
+}
+
+declare_fields! {
+    impl[] Fields<DVec3> for DemMotion;
+    density_drop_if |_p| false;
+    fields { r: Position, v: Velocity, omega: Axial, f: Displacement, torque: Axial }
+}
+
 impl Species<DVec3> for DemParticle {
+    type Ghost = DemMotion;
+    #[inline(always)]
+    fn ghost(&self) -> DemMotion {
+        DemMotion {
+            r: self.r,
+            v: self.v,
+            omega: self.omega,
+            f: self.f,
+            torque: self.torque,
+        }
+    }
+    #[inline(always)]
+    fn set_ghost(&mut self, g: &DemMotion) {
+        (self.r, self.v, self.omega, self.f, self.torque) = (g.r, g.v, g.omega, g.f, g.torque);
+    }
     #[inline(always)]
     fn tag(&self) -> u64 {
         self.tag

@@ -24,6 +24,7 @@ use crate::data::ParticleData;
 use crate::error::SimError;
 use crate::globals::Globals;
 use crate::halo::Halo;
+use crate::neighbours::Located;
 use crate::params::Params;
 use crate::particle::Kind;
 use glam::DVec3;
@@ -44,39 +45,105 @@ pub trait DemHooks {
 /// Hooks that do nothing.
 impl DemHooks for crate::hooks::NoHooks {}
 
-/// What the contact sum produces for one grain.
-#[derive(Copy, Clone, Debug)]
-struct ContactSum {
-    force: DVec3,
-    torque: DVec3,
-    contacts: u32,
-    touching: [u64; MAX_CONTACTS],
-    springs: [DVec3; MAX_CONTACTS],
-    /// More bodies touched than the history holds.
-    overflow: bool,
+/// What a grain's contacts read of the other body: its position, radius, mass and tag, and its
+/// velocities predicted to the full step, v + (Δt/2) a and ω + (Δt/2) α (see the module
+/// documentation). Packed for all grains, ghosts included, once per contact evaluation.
+#[derive(Copy, Clone, Debug, Default)]
+struct Predicted {
+    r: DVec3,
+    v: DVec3,
+    omega: DVec3,
+    radius: f64,
+    mass: f64,
+    tag: u64,
 }
 
-impl Default for ContactSum {
-    fn default() -> Self {
-        ContactSum {
-            force: DVec3::ZERO,
-            torque: DVec3::ZERO,
-            contacts: 0,
-            touching: [NO_CONTACT; MAX_CONTACTS],
-            springs: [DVec3::ZERO; MAX_CONTACTS],
-            overflow: false,
+impl Predicted {
+    /// The predicted state of grain `g` at a half step `half` = Δt/2 (the velocities of a grain
+    /// that does not move, `FIXED_DEM` or a boundary grain, are taken as they are).
+    #[inline(always)]
+    fn of<S: DemScheme>(g: &DemParticle, half: f64) -> Self {
+        let (v, omega) = if S::FIXED_DEM || g.iam != Kind::Dem {
+            (g.v, g.omega)
+        } else {
+            (g.v + g.f * half, g.omega + g.torque * half)
+        };
+        Predicted {
+            r: g.r,
+            v,
+            omega,
+            radius: g.radius,
+            mass: g.mass,
+            tag: g.tag,
         }
     }
 }
 
-impl ContactSum {
+impl Located<DVec3> for Predicted {
+    #[inline(always)]
+    fn position(&self) -> DVec3 {
+        self.r
+    }
+    #[inline(always)]
+    fn smoothing_length(&self) -> f64 {
+        self.radius
+    }
+}
+
+/// The contact sum of one grain a, built in place: the force and torque of the bodies it
+/// touches, and its new contact history written over the old, which is read from a copy.
+struct ContactSum<'a> {
+    grain: &'a mut DemParticle,
+    /// The history as it was before this evaluation (the first `held` slots are in use).
+    old_touching: [u64; MAX_CONTACTS],
+    old_springs: [DVec3; MAX_CONTACTS],
+    held: usize,
+    force: DVec3,
+    torque: DVec3,
+    contacts: usize,
+}
+
+impl<'a> ContactSum<'a> {
+    /// An empty sum for `grain`, holding a copy of its history (copied only if it has one).
+    #[inline(always)]
+    fn new(grain: &'a mut DemParticle) -> Self {
+        let held = grain
+            .touching
+            .iter()
+            .position(|&t| t == NO_CONTACT)
+            .unwrap_or(MAX_CONTACTS);
+        let (mut old_touching, mut old_springs) =
+            ([NO_CONTACT; MAX_CONTACTS], [DVec3::ZERO; MAX_CONTACTS]);
+        if held > 0 {
+            old_touching[..held].copy_from_slice(&grain.touching[..held]);
+            old_springs[..held].copy_from_slice(&grain.springs[..held]);
+        }
+        ContactSum {
+            grain,
+            old_touching,
+            old_springs,
+            held,
+            force: DVec3::ZERO,
+            torque: DVec3::ZERO,
+            contacts: 0,
+        }
+    }
+
+    /// The tangential spring towards body `tag` before this evaluation (zero if none).
+    #[inline(always)]
+    fn old_spring(&self, tag: u64) -> DVec3 {
+        self.old_touching[..self.held]
+            .iter()
+            .position(|&t| t == tag)
+            .map_or(DVec3::ZERO, |k| self.old_springs[k])
+    }
+
     /// Add the force of one body (tag `other`, contact `c`, reduced mass and radius, angular
-    /// velocity ω_b) on grain a (angular velocity ω_a).
+    /// velocity ω_b) on the grain, whose predicted angular velocity is ω_a.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn add<S: DemScheme>(
         &mut self,
-        a: &DemParticle,
         omega_a: DVec3,
         other: u64,
         c: &Contact,
@@ -91,24 +158,45 @@ impl ContactSum {
             return;
         }
         if S::FRICTION {
-            let mut spring = a.spring(other).unwrap_or(DVec3::ZERO);
+            let mut spring = self.old_spring(other);
             let kt = p.law.tangential_stiffness(c.overlap, r_eff);
             let ft = p.friction.force(&mut spring, c.n, c.vt, p.dt, kt, fn_mag);
             self.force += ft;
             // the arm from a's centre to the contact point is −R_a n
-            self.torque += (c.n * -a.radius).cross(ft);
-            let k = self.contacts as usize;
+            self.torque += (c.n * -self.grain.radius).cross(ft);
+            let k = self.contacts;
             if k < MAX_CONTACTS {
-                self.touching[k] = other;
-                self.springs[k] = spring;
-            } else {
-                self.overflow = true;
+                self.grain.touching[k] = other;
+                self.grain.springs[k] = spring;
             }
         }
         if S::ROLLING {
             self.torque += p.rolling.torque(omega_a, omega_b, r_eff, fn_mag);
         }
         self.contacts += 1;
+    }
+
+    /// Store the sum in the grain: its accelerations (a moving grain only) with gravity, its
+    /// contact count, and free slots behind its new history. True if it touches more bodies
+    /// than the history holds (with friction).
+    #[inline(always)]
+    fn finish<S: DemScheme>(self, gravity: DVec3) -> bool {
+        let a = self.grain;
+        if a.iam == Kind::Dem {
+            a.f = self.force / a.mass + gravity;
+            a.torque = self.torque / a.inertia;
+        }
+        a.contacts = self.contacts as f64;
+        let kept = if S::FRICTION {
+            self.contacts.min(MAX_CONTACTS)
+        } else {
+            0
+        };
+        for k in kept..self.held {
+            a.touching[k] = NO_CONTACT;
+            a.springs[k] = DVec3::ZERO;
+        }
+        S::FRICTION && self.contacts > MAX_CONTACTS
     }
 }
 
@@ -122,7 +210,7 @@ pub struct DemSimulation<S: DemScheme> {
     pub dem: DemParams<S::Law>,
     /// The walls the project declares.
     pub walls: Vec<Wall>,
-    sums: Vec<ContactSum>,
+    predicted: Vec<Predicted>,
     _scheme: PhantomData<S>,
 }
 
@@ -161,7 +249,7 @@ impl<S: DemScheme> DemSimulation<S> {
             params,
             dem,
             walls,
-            sums: Vec::new(),
+            predicted: Vec::new(),
             _scheme: PhantomData,
         };
         sim.check_time_step()?;
@@ -328,80 +416,55 @@ impl<S: DemScheme> DemSimulation<S> {
 
     /// Step 2: the accelerations of every grain from its contacts, the walls and gravity.
     fn contact_forces(&mut self, dt: f64) -> Result<(), SimError> {
-        let mut sums = std::mem::take(&mut self.sums);
-        let p = self.dem;
-        let p = DemParams { dt, ..p };
-        let walls = &self.walls;
+        let p = DemParams { dt, ..self.dem };
         let half = 0.5 * dt;
-        // the full-step velocities predicted from the half step and the last accelerations
-        let predicted = |p: &DemParticle| -> (DVec3, DVec3) {
-            if S::FIXED_DEM || p.iam != Kind::Dem {
-                (p.v, p.omega)
-            } else {
-                (p.v + p.f * half, p.omega + p.torque * half)
-            }
-        };
+        let mut predicted = std::mem::take(&mut self.predicted);
         self.data
-            .gather(self.data.all(), &mut sums, |_, a, neighbours| {
-                let mut sum = ContactSum::default();
-                let (va, wa) = predicted(a);
-                if !S::NO_DEM_CONTACTS {
-                    for n in neighbours {
-                        let b = n.p;
-                        let (vb, wb) = predicted(b);
-                        let c = Contact::between(n.dr, a.radius, b.radius, va, vb, wa, wb);
-                        let (m_eff, r_eff) = (reduced(a.mass, b.mass), reduced(a.radius, b.radius));
-                        sum.add::<S>(a, wa, b.tag, &c, m_eff, r_eff, wb, &p);
-                    }
+            .pack(&mut predicted, |g| Predicted::of::<S>(g, half));
+        let walls = &self.walls;
+        let gravity = p.gravity;
+        let all = &predicted;
+        let overflow = self.data.update_from(all, |i, grain, neighbours| {
+            let a = all[i];
+            let mut sum = ContactSum::new(grain);
+            if !S::NO_DEM_CONTACTS {
+                for n in neighbours {
+                    let b = n.p;
+                    let c = Contact::between(n.dr, a.radius, b.radius, a.v, b.v, a.omega, b.omega);
+                    let (m_eff, r_eff) = (reduced(a.mass, b.mass), reduced(a.radius, b.radius));
+                    sum.add::<S>(a.omega, b.tag, &c, m_eff, r_eff, b.omega, &p);
                 }
-                for (w, wall) in walls.iter().enumerate() {
-                    let (n, delta) = wall.touch(a.r, a.radius);
-                    if delta <= -a.radius {
-                        continue;
-                    }
-                    let c = Contact::with_wall(n, delta, a.radius, va, wa, wall.velocity());
-                    // a wall is a body of infinite mass and radius: m* = m, R* = R
-                    let tag = WALL_TAG + w as u64;
-                    sum.add::<S>(a, wa, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
+            }
+            for (w, wall) in walls.iter().enumerate() {
+                let (n, delta) = wall.touch(a.r, a.radius);
+                if delta <= -a.radius {
+                    continue;
                 }
-                sum
-            });
-        let overflow = sums
-            .iter()
-            .zip(self.data.locals())
-            .find(|(s, _)| s.overflow);
-        let local = match overflow {
-            Some((s, a)) => Err(SimError::BlowUp {
+                let c = Contact::with_wall(n, delta, a.radius, a.v, a.omega, wall.velocity());
+                // a wall is a body of infinite mass and radius: m* = m, R* = R
+                let tag = WALL_TAG + w as u64;
+                sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
+            }
+            sum.finish::<S>(gravity)
+        });
+        self.predicted = predicted;
+        let local = match overflow.map(|i| &self.data.locals()[i]) {
+            Some(a) => Err(SimError::BlowUp {
                 step: self.data.globals.step,
                 time: self.data.globals.time,
                 tag: a.tag,
                 what: format!(
                     "touches {} bodies, more than the {MAX_CONTACTS} its contact history holds \
                      (MAX_CONTACTS); the packing is overcompressed or the spring too soft",
-                    s.contacts
+                    a.contacts
                 ),
             }),
             None => Ok(()),
         };
         self.data.halo().agree(local)?;
-        let gravity = p.gravity;
-        self.data
-            .locals_mut()
-            .par_iter_mut()
-            .zip(sums.par_iter())
-            .for_each(|(a, s)| {
-                if a.iam == Kind::Dem {
-                    a.f = s.force / a.mass + gravity;
-                    a.torque = s.torque / a.inertia;
-                }
-                a.contacts = s.contacts as f64;
-                a.touching = s.touching;
-                a.springs = s.springs;
-            });
         if S::DEM_BLOCK {
             self.block_motion();
         }
-        self.sums = sums;
         Ok(())
     }
 

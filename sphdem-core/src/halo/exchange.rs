@@ -63,6 +63,8 @@ pub struct FaceHalo<V: Vector, T: Transport, P: Species<V> = Particle<V>> {
     faces: Vec<[Face<V>; 2]>,
     links: Vec<Link<V>>,
     packed: Vec<P>,
+    ghost_send: Vec<P::Ghost>,
+    ghost_recv: Vec<P::Ghost>,
 }
 
 impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
@@ -83,6 +85,8 @@ impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
             faces,
             links: Vec::new(),
             packed: Vec::new(),
+            ghost_send: Vec::new(),
+            ghost_recv: Vec::new(),
         }
     }
 
@@ -278,19 +282,34 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
     }
 
     fn sync_ghosts(&mut self, particles: &mut [P]) {
-        let links = std::mem::take(&mut self.links);
-        let mut arrived = Vec::new();
-        for link in &links {
+        let (mut send, mut arrived) = (
+            std::mem::take(&mut self.ghost_send),
+            std::mem::take(&mut self.ghost_recv),
+        );
+        for link in &self.links {
+            send.clear();
+            send.extend(
+                link.send
+                    .iter()
+                    .map(|(i, t)| particles[*i as usize].ghost().transformed(t)),
+            );
             arrived.clear();
-            self.transfer(link, particles, &mut arrived);
+            if link.local {
+                arrived.extend_from_slice(&send);
+            } else {
+                self.transport
+                    .swap(link.to, link.from, link.tag, &send, &mut arrived);
+            }
             assert_eq!(
                 arrived.len(),
                 link.recv.len(),
                 "a neighbour's ghost list changed between rebuilds"
             );
-            particles[link.recv.clone()].copy_from_slice(&arrived);
+            for (ghost, g) in particles[link.recv.clone()].iter_mut().zip(&arrived) {
+                ghost.set_ghost(g);
+            }
         }
-        self.links = links;
+        (self.ghost_send, self.ghost_recv) = (send, arrived);
     }
 
     fn reverse_sum(&mut self, particles: &mut [P], add: &(dyn Fn(&mut P, &P) + Sync)) {
