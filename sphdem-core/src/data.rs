@@ -290,40 +290,38 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         );
     }
 
-    /// Apply `f(i, a, the neighbours of a)` to every local particle a (index i) in parallel, in
-    /// place, where the neighbours are entries of `packed` (filled by [`ParticleData::pack`]):
-    /// [`ParticleData::gather`] for sums whose result is most of a particle's state, such as the
-    /// DEM contact history, so nothing is copied back. `f` reads only `packed` and writes only
-    /// its own particle, so the result does not depend on the visiting order. Ghosts are not
-    /// refreshed. `f` returns true for a particle whose update failed; the lowest such index is
-    /// returned (the same on any number of threads).
-    pub fn update_from<Q, F>(&mut self, packed: &[Q], f: F) -> Option<usize>
-    where
-        Q: Located<V> + Sync,
-        F: Fn(usize, &mut P, Neighbours<'_, Q, V>) -> bool + Sync,
-    {
-        assert_eq!(
-            packed.len(),
-            self.particles.len(),
-            "one packed entry per particle"
-        );
-        let (lists, support) = (&self.lists, self.support);
-        self.particles[..self.n_local]
-            .par_iter_mut()
-            .enumerate()
-            .filter_map(|(i, a)| {
-                let q = &packed[i];
-                let near = Neighbours::new(
-                    lists,
-                    i,
-                    packed,
-                    q.position(),
-                    q.smoothing_length(),
-                    support,
-                );
-                f(i, a, near).then_some(i)
-            })
-            .min()
+    /// The neighbours of entry `i` (a local particle) of `packed`, an array with one entry per
+    /// particle in the order of [`ParticleData::all`] (e.g. filled by [`ParticleData::pack`]): for
+    /// sweeps that write their own arrays rather than an output per particle.
+    #[inline(always)]
+    pub fn packed_neighbours<'a, Q: Located<V>>(
+        &'a self,
+        packed: &'a [Q],
+        i: usize,
+    ) -> Neighbours<'a, Q, V> {
+        self.neighbours_in(&self.lists, packed, i)
+    }
+
+    /// Refresh the ghost entries of `states` (one ghost state per particle, in the order of
+    /// [`ParticleData::all`]) from their owners' entries through the halo: what a stage that
+    /// steps a compact copy of the particles' motion calls instead of
+    /// [`ParticleData::sync_ghosts`].
+    pub fn sync_ghost_states(&mut self, states: &mut [P::Ghost]) {
+        assert_eq!(states.len(), self.particles.len(), "one state per particle");
+        let t0 = Instant::now();
+        self.halo.sync_states(states);
+        self.globals.timers.halo += t0.elapsed().as_secs_f64();
+    }
+
+    /// The positions of the local particles at the last rebuild.
+    pub fn built_positions(&self) -> &[V] {
+        &self.r_build
+    }
+
+    /// True if the lists built at the last rebuild still hold when no particle has moved more
+    /// than `moved` since (agreed over the ranks by the caller): 2·moved below the Verlet skin.
+    pub fn lists_hold(&self, moved: f64) -> bool {
+        self.r_build.len() == self.n_local && 2.0 * moved < self.skin
     }
 
     /// The neighbours of packed entry `i` among its candidates in `lists`.
@@ -414,7 +412,7 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         if !moved.is_finite() {
             self.check_finite()?;
         }
-        if self.r_build.len() == self.n_local && 2.0 * moved < self.skin {
+        if self.lists_hold(moved) {
             self.timed_sync();
             Ok(())
         } else {

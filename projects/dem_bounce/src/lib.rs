@@ -16,10 +16,9 @@ use sphdem_core::dem::params::DemParams;
 use sphdem_core::dem::particle::DemParticle;
 use sphdem_core::dem::restitution::spring_dashpot;
 use sphdem_core::dem::scheme::DemScheme;
-use sphdem_core::dem::simulation::DemHooks;
+use sphdem_core::dem::simulation::{DemHooks, Grains};
 use sphdem_core::dem::wall::Wall;
 use sphdem_core::params::Params;
-use sphdem_core::prelude::ParticleData;
 
 /// The compile-time scheme: the linear spring–dashpot (`LINEAR`), no friction.
 pub struct Bounce;
@@ -105,14 +104,14 @@ pub struct Apexes {
 }
 
 impl DemHooks for Apexes {
-    fn after_step(&mut self, data: &mut ParticleData<DVec3, DemParticle>) {
-        let p = data.locals()[0];
+    fn after_step(&mut self, grains: Grains<'_>) {
+        let p = grains.motion[0];
         if self.last_vz > 0.0 && p.v.z <= 0.0 {
             // the apex lies where v_z = 0: a step back by v_z/g, the parabola's top above it
             let g = -GRAVITY.z;
             let back = p.v.z / g;
             let gap = p.r.z - DEM_RADIUS + p.v.z * back - 0.5 * g * back * back;
-            self.apexes.push((data.globals.time + back, gap));
+            self.apexes.push((grains.globals.time + back, gap));
         }
         self.last_vz = p.v.z;
     }

@@ -150,6 +150,36 @@ pub struct DemMotion {
     pub torque: DVec3,
 }
 
+/// What stays fixed in a grain between rebuilds: its identity, kind, radius, mass and moment of
+/// inertia.
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+pub struct Body {
+    /// Unique identifier.
+    pub tag: u64,
+    /// The kind (`Kind::Dem` moves, `Kind::DemBoundary` does not).
+    pub iam: Kind,
+    /// Radius R.
+    pub radius: f64,
+    /// Mass m.
+    pub mass: f64,
+    /// Moment of inertia I.
+    pub inertia: f64,
+}
+
+impl DemParticle {
+    /// The fixed properties of the grain.
+    #[inline(always)]
+    pub fn body(&self) -> Body {
+        Body {
+            tag: self.tag,
+            iam: self.iam,
+            radius: self.radius,
+            mass: self.mass,
+            inertia: self.inertia,
+        }
+    }
+}
+
 declare_fields! {
     impl[] Fields<DVec3> for DemMotion;
     density_drop_if |_p| false;

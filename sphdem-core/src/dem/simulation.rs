@@ -17,7 +17,7 @@
 
 use super::contact::{reduced, Contact, NormalLaw};
 use super::params::{DemParams, LawConstants};
-use super::particle::{DemParticle, MAX_CONTACTS, NO_CONTACT, WALL_TAG};
+use super::particle::{Body, DemMotion, DemParticle, MAX_CONTACTS, NO_CONTACT, WALL_TAG};
 use super::scheme::DemScheme;
 use super::wall::Wall;
 use crate::data::ParticleData;
@@ -27,23 +27,78 @@ use crate::halo::Halo;
 use crate::neighbours::Located;
 use crate::params::Params;
 use crate::particle::Kind;
+use crate::species::Species;
 use glam::DVec3;
 use rayon::prelude::*;
 use std::marker::PhantomData;
 use std::time::Instant;
 
+/// The grains as a step holds them, for the project's hooks: this rank's grains, their motion
+/// and their fixed properties (same order), and the globals.
+pub struct Grains<'a> {
+    /// The motion of each grain (r, v, ω, and the accelerations F/m, T/I).
+    pub motion: &'a mut [DemMotion],
+    /// The fixed properties of each grain.
+    pub bodies: &'a [Body],
+    /// The global variables (time, step, dt).
+    pub globals: &'a Globals,
+}
+
 /// Code a DEM project inserts into the step.
 pub trait DemHooks {
-    /// After the contact forces and gravity, before the second half kick: body forces added to
-    /// `f` here act on this step. Ghosts are in step with their owners' positions and
-    /// half-step velocities; the lists are valid.
-    fn after_forces(&mut self, _data: &mut ParticleData<DVec3, DemParticle>) {}
+    /// After the contact forces and gravity, before the second half kick: accelerations added
+    /// to `f` here act on this step. Positions are at the full step, velocities at the half step.
+    fn after_forces(&mut self, _grains: Grains<'_>) {}
     /// After the step: every grain has its full-step velocity.
-    fn after_step(&mut self, _data: &mut ParticleData<DVec3, DemParticle>) {}
+    fn after_step(&mut self, _grains: Grains<'_>) {}
 }
 
 /// Hooks that do nothing.
 impl DemHooks for crate::hooks::NoHooks {}
+
+/// The tangential springs of one grain (with friction), towards the bodies it touched at the
+/// last contact evaluation, in the order of the contact sum (by tag: grains, then walls).
+#[derive(Copy, Clone, Debug)]
+struct History {
+    touching: [u64; MAX_CONTACTS],
+    springs: [DVec3; MAX_CONTACTS],
+}
+
+impl History {
+    fn of(g: &DemParticle) -> Self {
+        History {
+            touching: g.touching,
+            springs: g.springs,
+        }
+    }
+}
+
+/// The slots of a history in use for a grain touching `contacts` bodies (only with friction).
+#[inline(always)]
+fn held<S: DemScheme>(contacts: u32) -> usize {
+    if S::FRICTION {
+        (contacts as usize).min(MAX_CONTACTS)
+    } else {
+        0
+    }
+}
+
+/// The working state of a run of steps: compact arrays in the particles' order (owned grains,
+/// then ghosts), stepped in place of the grains and written back to them before every rebuild
+/// and at the end of every public call, so a step streams through a few dense arrays and never
+/// through the contact histories of grains that touch nothing.
+#[derive(Default)]
+struct Working {
+    motion: Vec<DemMotion>,
+    bodies: Vec<Body>,
+    predicted: Vec<Predicted>,
+    /// The number of bodies each owned grain touched at the last contact evaluation (more than
+    /// `MAX_CONTACTS` only on the way to an error), apart from the histories so that a grain
+    /// touching nothing never reads its history.
+    contacts: Vec<u32>,
+    /// One per owned grain.
+    history: Vec<History>,
+}
 
 /// What a grain's contacts read of the other body: its position, radius, mass and tag, and its
 /// velocities predicted to the full step, v + (Δt/2) a and ω + (Δt/2) α (see the module
@@ -59,22 +114,23 @@ struct Predicted {
 }
 
 impl Predicted {
-    /// The predicted state of grain `g` at a half step `half` = Δt/2 (the velocities of a grain
-    /// that does not move, `FIXED_DEM` or a boundary grain, are taken as they are).
+    /// The predicted state of a grain (motion `m`, body `b`) at a half step `half` = Δt/2 (the
+    /// velocities of a grain that does not move, `FIXED_DEM` or a boundary grain, are taken as
+    /// they are).
     #[inline(always)]
-    fn of<S: DemScheme>(g: &DemParticle, half: f64) -> Self {
-        let (v, omega) = if S::FIXED_DEM || g.iam != Kind::Dem {
-            (g.v, g.omega)
+    fn of<S: DemScheme>(m: &DemMotion, b: &Body, half: f64) -> Self {
+        let (v, omega) = if S::FIXED_DEM || b.iam != Kind::Dem {
+            (m.v, m.omega)
         } else {
-            (g.v + g.f * half, g.omega + g.torque * half)
+            (m.v + m.f * half, m.omega + m.torque * half)
         };
         Predicted {
-            r: g.r,
+            r: m.r,
             v,
             omega,
-            radius: g.radius,
-            mass: g.mass,
-            tag: g.tag,
+            radius: b.radius,
+            mass: b.mass,
+            tag: b.tag,
         }
     }
 }
@@ -90,39 +146,40 @@ impl Located<DVec3> for Predicted {
     }
 }
 
-/// The contact sum of one grain a, built in place: the force and torque of the bodies it
-/// touches, and its new contact history written over the old, which is read from a copy.
+/// The contact sum of one grain a: the force and torque of the bodies it touches, and its new
+/// contact history, written over the old one, which is read from a copy.
 struct ContactSum<'a> {
-    grain: &'a mut DemParticle,
+    count: &'a mut u32,
+    history: &'a mut History,
     /// The history as it was before this evaluation (the first `held` slots are in use).
     old_touching: [u64; MAX_CONTACTS],
     old_springs: [DVec3; MAX_CONTACTS],
     held: usize,
+    radius: f64,
     force: DVec3,
     torque: DVec3,
     contacts: usize,
 }
 
 impl<'a> ContactSum<'a> {
-    /// An empty sum for `grain`, holding a copy of its history (copied only if it has one).
+    /// An empty sum for a grain of radius `radius`, holding a copy of its history (copied only
+    /// if it has one).
     #[inline(always)]
-    fn new(grain: &'a mut DemParticle) -> Self {
-        let held = grain
-            .touching
-            .iter()
-            .position(|&t| t == NO_CONTACT)
-            .unwrap_or(MAX_CONTACTS);
+    fn new<S: DemScheme>(count: &'a mut u32, history: &'a mut History, radius: f64) -> Self {
+        let held = held::<S>(*count);
         let (mut old_touching, mut old_springs) =
             ([NO_CONTACT; MAX_CONTACTS], [DVec3::ZERO; MAX_CONTACTS]);
         if held > 0 {
-            old_touching[..held].copy_from_slice(&grain.touching[..held]);
-            old_springs[..held].copy_from_slice(&grain.springs[..held]);
+            old_touching[..held].copy_from_slice(&history.touching[..held]);
+            old_springs[..held].copy_from_slice(&history.springs[..held]);
         }
         ContactSum {
-            grain,
+            count,
+            history,
             old_touching,
             old_springs,
             held,
+            radius,
             force: DVec3::ZERO,
             torque: DVec3::ZERO,
             contacts: 0,
@@ -163,11 +220,11 @@ impl<'a> ContactSum<'a> {
             let ft = p.friction.force(&mut spring, c.n, c.vt, p.dt, kt, fn_mag);
             self.force += ft;
             // the arm from a's centre to the contact point is −R_a n
-            self.torque += (c.n * -self.grain.radius).cross(ft);
+            self.torque += (c.n * -self.radius).cross(ft);
             let k = self.contacts;
             if k < MAX_CONTACTS {
-                self.grain.touching[k] = other;
-                self.grain.springs[k] = spring;
+                self.history.touching[k] = other;
+                self.history.springs[k] = spring;
             }
         }
         if S::ROLLING {
@@ -176,25 +233,20 @@ impl<'a> ContactSum<'a> {
         self.contacts += 1;
     }
 
-    /// Store the sum in the grain: its accelerations (a moving grain only) with gravity, its
-    /// contact count, and free slots behind its new history. True if it touches more bodies
-    /// than the history holds (with friction).
+    /// Store the sum: the grain's accelerations (a moving grain only) with gravity, its contact
+    /// count, and free slots behind its new history. True if it touches more bodies than the
+    /// history holds (with friction).
     #[inline(always)]
-    fn finish<S: DemScheme>(self, gravity: DVec3) -> bool {
-        let a = self.grain;
-        if a.iam == Kind::Dem {
-            a.f = self.force / a.mass + gravity;
-            a.torque = self.torque / a.inertia;
+    fn finish<S: DemScheme>(self, motion: &mut DemMotion, body: &Body, gravity: DVec3) -> bool {
+        if body.iam == Kind::Dem {
+            motion.f = self.force / body.mass + gravity;
+            motion.torque = self.torque / body.inertia;
         }
-        a.contacts = self.contacts as f64;
-        let kept = if S::FRICTION {
-            self.contacts.min(MAX_CONTACTS)
-        } else {
-            0
-        };
-        for k in kept..self.held {
-            a.touching[k] = NO_CONTACT;
-            a.springs[k] = DVec3::ZERO;
+        *self.count = self.contacts as u32;
+        let h = self.history;
+        for k in held::<S>(*self.count)..self.held {
+            h.touching[k] = NO_CONTACT;
+            h.springs[k] = DVec3::ZERO;
         }
         S::FRICTION && self.contacts > MAX_CONTACTS
     }
@@ -210,7 +262,7 @@ pub struct DemSimulation<S: DemScheme> {
     pub dem: DemParams<S::Law>,
     /// The walls the project declares.
     pub walls: Vec<Wall>,
-    predicted: Vec<Predicted>,
+    work: Working,
     _scheme: PhantomData<S>,
 }
 
@@ -249,7 +301,7 @@ impl<S: DemScheme> DemSimulation<S> {
             params,
             dem,
             walls,
-            predicted: Vec::new(),
+            work: Working::default(),
             _scheme: PhantomData,
         };
         sim.check_time_step()?;
@@ -261,8 +313,10 @@ impl<S: DemScheme> DemSimulation<S> {
             let overlap = sim.first_overlap();
             sim.data.halo().agree(overlap)?;
             let dt = sim.dem.dt;
+            sim.check_out();
             sim.contact_forces(dt)?;
-            sim.data.sync_ghosts();
+            sim.data.sync_ghost_states(&mut sim.work.motion);
+            sim.check_in();
         }
         sim.data.globals.dt = sim.dem.dt;
         Ok(sim)
@@ -346,7 +400,7 @@ impl<S: DemScheme> DemSimulation<S> {
     /// One DEM step of Δt = `DEM_DT` (velocity Verlet with rotation), with the project's hooks.
     pub fn step(&mut self, hooks: &mut impl DemHooks) -> Result<(), SimError> {
         let dt = self.dem.dt;
-        self.step_by(dt, hooks)
+        self.run(hooks, |_| Some(dt))
     }
 
     /// Sub-step the DEM stage over `interval` (a fluid step): n = ⌈interval/DEM_DT⌉ steps of
@@ -359,104 +413,245 @@ impl<S: DemScheme> DemSimulation<S> {
         }
         let n = (interval / self.dem.dt).ceil().max(1.0) as u64;
         let dt = interval / n as f64;
-        for _ in 0..n {
-            self.step_by(dt, hooks)?;
+        let mut left = n;
+        self.run(hooks, |_| {
+            left = left.checked_sub(1)?;
+            Some(dt)
+        })
+    }
+
+    /// Step to time `end` with steps of DEM_DT, the last one shortened to end exactly there (a
+    /// step of at most DEM_DT·(1 + 1e-9) finishes the interval), calling `progress` with the
+    /// globals after each step: a run between two outputs.
+    pub fn run_until(
+        &mut self,
+        end: f64,
+        hooks: &mut impl DemHooks,
+        mut progress: impl FnMut(&Globals),
+    ) -> Result<(), SimError> {
+        let (dt, eps) = (self.dem.dt, 1e-9 * self.dem.dt);
+        self.run(hooks, |g| {
+            progress(g);
+            let left = end - g.time;
+            if left < eps {
+                None
+            } else if left < dt * (1.0 + 1e-9) {
+                Some(left)
+            } else {
+                Some(dt)
+            }
+        })
+    }
+
+    /// Steps of the lengths `next` gives (given the globals; `None` ends the run), on the
+    /// working state: the grains are checked out at the start and written back at the end,
+    /// also when a step fails.
+    fn run(
+        &mut self,
+        hooks: &mut impl DemHooks,
+        mut next: impl FnMut(&Globals) -> Option<f64>,
+    ) -> Result<(), SimError> {
+        self.check_out();
+        let mut result = Ok(());
+        while let Some(dt) = next(&self.data.globals) {
+            result = self.step_by(dt, hooks);
+            if result.is_err() {
+                break;
+            }
         }
-        Ok(())
+        self.check_in();
+        result
+    }
+
+    /// Fill the working state from the grains (after a rebuild, or before a run of steps).
+    fn check_out(&mut self) {
+        let w = &mut self.work;
+        let all = self.data.all();
+        w.motion.clear();
+        w.motion.par_extend(all.par_iter().map(|g| g.ghost()));
+        w.bodies.clear();
+        w.bodies.par_extend(all.par_iter().map(|g| g.body()));
+        let locals = self.data.locals();
+        w.contacts.clear();
+        w.contacts
+            .par_extend(locals.par_iter().map(|g| g.contacts as u32));
+        w.history.clear();
+        w.history.par_extend(locals.par_iter().map(History::of));
+    }
+
+    /// Write the working state back into the grains (ghosts included).
+    fn check_in(&mut self) {
+        let w = &self.work;
+        let n = w.history.len();
+        self.data
+            .all_mut()
+            .par_iter_mut()
+            .zip(w.motion.par_iter())
+            .enumerate()
+            .for_each(|(i, (g, m))| {
+                g.set_ghost(m);
+                if i < n {
+                    let h = &w.history[i];
+                    g.contacts = w.contacts[i] as f64;
+                    g.touching = h.touching;
+                    g.springs = h.springs;
+                }
+            });
     }
 
     fn step_by(&mut self, dt: f64, hooks: &mut impl DemHooks) -> Result<(), SimError> {
         let t0 = Instant::now();
-        self.kick_drift(dt);
+        let moved = self.kick_drift(dt);
         let t1 = Instant::now();
-        self.data.refresh()?;
+        self.refresh(moved)?;
         self.data.globals.timers.rebuild += t1.elapsed().as_secs_f64();
         let t1 = Instant::now();
         self.contact_forces(dt)?;
         self.data.globals.timers.force += t1.elapsed().as_secs_f64();
-        hooks.after_forces(&mut self.data);
-        self.kick(dt);
+        let n = self.work.history.len();
+        hooks.after_forces(Grains {
+            motion: &mut self.work.motion[..n],
+            bodies: &self.work.bodies[..n],
+            globals: &self.data.globals,
+        });
+        let sound = self.kick(dt);
         self.data.globals.time += dt;
         self.data.globals.step += 1;
         self.data.globals.dt = dt;
-        hooks.after_step(&mut self.data);
-        self.data.check_finite()?;
+        hooks.after_step(Grains {
+            motion: &mut self.work.motion[..n],
+            bodies: &self.work.bodies[..n],
+            globals: &self.data.globals,
+        });
+        // a state that is not finite is named by the grains' own check (collective)
+        let sound = self.data.halo().min_all(if sound { 1.0 } else { 0.0 }) == 1.0;
+        if !sound {
+            self.check_in();
+            self.data.check_finite()?;
+        }
         self.data.globals.timers.step += t0.elapsed().as_secs_f64();
         Ok(())
     }
 
-    /// Step 1: half kick with the last accelerations, then drift.
-    fn kick_drift(&mut self, dt: f64) {
-        if S::FIXED_DEM {
-            return;
+    /// Bring the lists and ghosts up to date after the drift, given the largest displacement
+    /// of an owned grain since the last rebuild: the ghosts' motion is refreshed while the
+    /// lists hold, else the grains are written back, rebuilt and checked out again.
+    fn refresh(&mut self, moved: f64) -> Result<(), SimError> {
+        let moved = -self.data.halo().min_all(-moved);
+        if self.data.lists_hold(moved) {
+            self.data.sync_ghost_states(&mut self.work.motion);
+            return Ok(());
         }
-        let half = 0.5 * dt;
-        self.data.locals_mut().par_iter_mut().for_each(|p| {
-            if p.iam == Kind::Dem {
-                p.v += p.f * half;
-                p.omega += p.torque * half;
-                p.r += p.v * dt;
-            }
-        });
+        self.check_in();
+        self.data.rebuild()?;
+        self.check_out();
+        Ok(())
     }
 
-    /// Step 3: the second half kick.
-    fn kick(&mut self, dt: f64) {
-        if S::FIXED_DEM {
-            return;
-        }
+    /// Step 1: half kick with the last accelerations, then drift. Returns the largest
+    /// displacement of an owned grain since the last rebuild (infinite if a position is not
+    /// finite, so the rebuild's check names it).
+    fn kick_drift(&mut self, dt: f64) -> f64 {
         let half = 0.5 * dt;
-        self.data.locals_mut().par_iter_mut().for_each(|p| {
-            if p.iam == Kind::Dem {
-                p.v += p.f * half;
-                p.omega += p.torque * half;
+        let n = self.work.history.len();
+        let built = self.data.built_positions();
+        let (motion, bodies) = (&mut self.work.motion[..n], &self.work.bodies[..n]);
+        let displacement = |m: &DemMotion, r0: Option<&DVec3>| -> f64 {
+            let d2 = r0.map_or(f64::INFINITY, |r0| (m.r - *r0).length_squared());
+            if d2.is_nan() {
+                f64::INFINITY
+            } else {
+                d2
             }
-        });
+        };
+        motion
+            .par_iter_mut()
+            .zip(bodies.par_iter())
+            .enumerate()
+            .map(|(i, (m, b))| {
+                if !S::FIXED_DEM && b.iam == Kind::Dem {
+                    m.v += m.f * half;
+                    m.omega += m.torque * half;
+                    m.r += m.v * dt;
+                }
+                displacement(m, built.get(i))
+            })
+            .reduce(|| 0.0, f64::max)
+            .sqrt()
+    }
+
+    /// Step 3: the second half kick. Returns true if every owned grain's motion is finite.
+    fn kick(&mut self, dt: f64) -> bool {
+        let half = 0.5 * dt;
+        let n = self.work.history.len();
+        let (motion, bodies) = (&mut self.work.motion[..n], &self.work.bodies[..n]);
+        motion
+            .par_iter_mut()
+            .zip(bodies.par_iter())
+            .map(|(m, b)| {
+                if !S::FIXED_DEM && b.iam == Kind::Dem {
+                    m.v += m.f * half;
+                    m.omega += m.torque * half;
+                }
+                m.r.is_finite() && m.v.is_finite() && m.omega.is_finite() && m.f.is_finite()
+            })
+            .reduce(|| true, |a, b| a && b)
     }
 
     /// Step 2: the accelerations of every grain from its contacts, the walls and gravity.
     fn contact_forces(&mut self, dt: f64) -> Result<(), SimError> {
         let p = DemParams { dt, ..self.dem };
         let half = 0.5 * dt;
-        let mut predicted = std::mem::take(&mut self.predicted);
-        self.data
-            .pack(&mut predicted, |g| Predicted::of::<S>(g, half));
-        let walls = &self.walls;
-        let gravity = p.gravity;
-        let all = &predicted;
-        let overflow = self.data.update_from(all, |i, grain, neighbours| {
-            let a = all[i];
-            let mut sum = ContactSum::new(grain);
-            if !S::NO_DEM_CONTACTS {
-                for n in neighbours {
-                    let b = n.p;
-                    let c = Contact::between(n.dr, a.radius, b.radius, a.v, b.v, a.omega, b.omega);
-                    let (m_eff, r_eff) = (reduced(a.mass, b.mass), reduced(a.radius, b.radius));
-                    sum.add::<S>(a.omega, b.tag, &c, m_eff, r_eff, b.omega, &p);
+        let w = &mut self.work;
+        w.predicted.clear();
+        w.predicted.par_extend(
+            w.motion
+                .par_iter()
+                .zip(w.bodies.par_iter())
+                .map(|(m, b)| Predicted::of::<S>(m, b, half)),
+        );
+        let (walls, gravity, data) = (&self.walls, p.gravity, &self.data);
+        let (predicted, bodies) = (&w.predicted, &w.bodies);
+        let n = w.history.len();
+        let overflow = w.motion[..n]
+            .par_iter_mut()
+            .zip(w.contacts.par_iter_mut())
+            .zip(w.history.par_iter_mut())
+            .enumerate()
+            .filter_map(|(i, ((motion, count), history))| {
+                let a = predicted[i];
+                let mut sum = ContactSum::new::<S>(count, history, a.radius);
+                if !S::NO_DEM_CONTACTS {
+                    for n in data.packed_neighbours(predicted, i) {
+                        let b = n.p;
+                        let c =
+                            Contact::between(n.dr, a.radius, b.radius, a.v, b.v, a.omega, b.omega);
+                        let (m_eff, r_eff) = (reduced(a.mass, b.mass), reduced(a.radius, b.radius));
+                        sum.add::<S>(a.omega, b.tag, &c, m_eff, r_eff, b.omega, &p);
+                    }
                 }
-            }
-            for (w, wall) in walls.iter().enumerate() {
-                let (n, delta) = wall.touch(a.r, a.radius);
-                if delta <= -a.radius {
-                    continue;
+                for (k, wall) in walls.iter().enumerate() {
+                    let (n, delta) = wall.touch(a.r, a.radius);
+                    if delta <= -a.radius {
+                        continue;
+                    }
+                    let c = Contact::with_wall(n, delta, a.radius, a.v, a.omega, wall.velocity());
+                    // a wall is a body of infinite mass and radius: m* = m, R* = R
+                    let tag = WALL_TAG + k as u64;
+                    sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
                 }
-                let c = Contact::with_wall(n, delta, a.radius, a.v, a.omega, wall.velocity());
-                // a wall is a body of infinite mass and radius: m* = m, R* = R
-                let tag = WALL_TAG + w as u64;
-                sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
-            }
-            sum.finish::<S>(gravity)
-        });
-        self.predicted = predicted;
-        let local = match overflow.map(|i| &self.data.locals()[i]) {
-            Some(a) => Err(SimError::BlowUp {
+                sum.finish::<S>(motion, &bodies[i], gravity).then_some(i)
+            })
+            .min();
+        let local = match overflow {
+            Some(i) => Err(SimError::BlowUp {
                 step: self.data.globals.step,
                 time: self.data.globals.time,
-                tag: a.tag,
+                tag: self.work.bodies[i].tag,
                 what: format!(
                     "touches {} bodies, more than the {MAX_CONTACTS} its contact history holds \
                      (MAX_CONTACTS); the packing is overcompressed or the spring too soft",
-                    a.contacts
+                    self.work.contacts[i]
                 ),
             }),
             None => Ok(()),
@@ -472,24 +667,28 @@ impl<S: DemScheme> DemSimulation<S> {
     /// and no rotation, so the grains move as one rigid block. The sum over ranks adds the ranks'
     /// partial sums, so a block run is bit-identical on any number of threads but not of ranks.
     fn block_motion(&mut self) {
-        let locals = self.data.locals();
+        let n = self.work.history.len();
+        let (motion, bodies) = (&mut self.work.motion[..n], &self.work.bodies[..n]);
         let mut sum = [0.0; 4];
-        for a in locals.iter().filter(|a| a.iam == Kind::Dem) {
-            sum[0] += a.f.x * a.mass;
-            sum[1] += a.f.y * a.mass;
-            sum[2] += a.f.z * a.mass;
-            sum[3] += a.mass;
+        for (m, b) in motion
+            .iter()
+            .zip(bodies)
+            .filter(|(_, b)| b.iam == Kind::Dem)
+        {
+            sum[0] += m.f.x * b.mass;
+            sum[1] += m.f.y * b.mass;
+            sum[2] += m.f.z * b.mass;
+            sum[3] += b.mass;
         }
         self.data.halo().sum_all(&mut sum);
         let mean = DVec3::new(sum[0], sum[1], sum[2]) / sum[3];
-        for a in self
-            .data
-            .locals_mut()
+        for (m, _) in motion
             .iter_mut()
-            .filter(|a| a.iam == Kind::Dem)
+            .zip(bodies)
+            .filter(|(_, b)| b.iam == Kind::Dem)
         {
-            a.f = mean;
-            a.torque = DVec3::ZERO;
+            m.f = mean;
+            m.torque = DVec3::ZERO;
         }
     }
 }

@@ -115,6 +115,76 @@ impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
     }
 }
 
+/// Where a ghost refresh reads each owner's ghost state and writes each ghost's.
+trait GhostSlots<G> {
+    fn state(&self, i: usize) -> G;
+    fn set_state(&mut self, i: usize, g: &G);
+}
+
+/// The particles themselves.
+struct Whole<'a, V, P>(&'a mut [P], std::marker::PhantomData<V>);
+
+impl<V: Vector, P: Species<V>> GhostSlots<P::Ghost> for Whole<'_, V, P> {
+    #[inline(always)]
+    fn state(&self, i: usize) -> P::Ghost {
+        self.0[i].ghost()
+    }
+    #[inline(always)]
+    fn set_state(&mut self, i: usize, g: &P::Ghost) {
+        self.0[i].set_ghost(g)
+    }
+}
+
+/// An array of ghost states in the particles' order.
+struct States<'a, G>(&'a mut [G]);
+
+impl<G: Copy> GhostSlots<G> for States<'_, G> {
+    #[inline(always)]
+    fn state(&self, i: usize) -> G {
+        self.0[i]
+    }
+    #[inline(always)]
+    fn set_state(&mut self, i: usize, g: &G) {
+        self.0[i] = *g
+    }
+}
+
+impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
+    /// Replay the ghost lists of the last `make_ghosts`, link by link in the same order: each
+    /// ghost takes its owner's ghost state mapped through the face (ghosts of ghosts are
+    /// refreshed after the ghosts they copy).
+    fn replay(&mut self, slots: &mut impl GhostSlots<P::Ghost>) {
+        let (mut send, mut arrived) = (
+            std::mem::take(&mut self.ghost_send),
+            std::mem::take(&mut self.ghost_recv),
+        );
+        for link in &self.links {
+            send.clear();
+            send.extend(
+                link.send
+                    .iter()
+                    .map(|(i, t)| slots.state(*i as usize).transformed(t)),
+            );
+            arrived.clear();
+            if link.local {
+                arrived.extend_from_slice(&send);
+            } else {
+                self.transport
+                    .swap(link.to, link.from, link.tag, &send, &mut arrived);
+            }
+            assert_eq!(
+                arrived.len(),
+                link.recv.len(),
+                "a neighbour's ghost list changed between rebuilds"
+            );
+            for (k, g) in link.recv.clone().zip(&arrived) {
+                slots.set_state(k, g);
+            }
+        }
+        (self.ghost_send, self.ghost_recv) = (send, arrived);
+    }
+}
+
 fn blow_up<V: Vector, P: Species<V>>(step: u64, time: f64, p: &P, what: String) -> SimError {
     SimError::BlowUp {
         step,
@@ -282,34 +352,11 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
     }
 
     fn sync_ghosts(&mut self, particles: &mut [P]) {
-        let (mut send, mut arrived) = (
-            std::mem::take(&mut self.ghost_send),
-            std::mem::take(&mut self.ghost_recv),
-        );
-        for link in &self.links {
-            send.clear();
-            send.extend(
-                link.send
-                    .iter()
-                    .map(|(i, t)| particles[*i as usize].ghost().transformed(t)),
-            );
-            arrived.clear();
-            if link.local {
-                arrived.extend_from_slice(&send);
-            } else {
-                self.transport
-                    .swap(link.to, link.from, link.tag, &send, &mut arrived);
-            }
-            assert_eq!(
-                arrived.len(),
-                link.recv.len(),
-                "a neighbour's ghost list changed between rebuilds"
-            );
-            for (ghost, g) in particles[link.recv.clone()].iter_mut().zip(&arrived) {
-                ghost.set_ghost(g);
-            }
-        }
-        (self.ghost_send, self.ghost_recv) = (send, arrived);
+        self.replay(&mut Whole(particles, std::marker::PhantomData));
+    }
+
+    fn sync_states(&mut self, states: &mut [P::Ghost]) {
+        self.replay(&mut States(states));
     }
 
     fn reverse_sum(&mut self, particles: &mut [P], add: &(dyn Fn(&mut P, &P) + Sync)) {

@@ -120,6 +120,10 @@ pub trait Halo<V: Vector, P: Species<V> = Particle<V>>: Send + Sync {
     /// Refresh every ghost from its owner (same list and order as `make_ghosts`), after the owners'
     /// fields changed.
     fn sync_ghosts(&mut self, particles: &mut [P]);
+    /// Refresh the ghost states of `states` (one per particle, in the particles' order: owned
+    /// first, then ghosts) from their owners' states, as [`Halo::sync_ghosts`] does for the
+    /// particles themselves: for a stage that steps a compact copy of the particles' motion.
+    fn sync_states(&mut self, states: &mut [P::Ghost]);
     /// Combine each ghost's contribution back into its owner with `add(owner, ghost)`.
     fn reverse_sum(&mut self, particles: &mut [P], add: &(dyn Fn(&mut P, &P) + Sync));
     /// Global minimum over ranks.

@@ -184,15 +184,7 @@ fn run_dem_on<S: DemScheme>(
     while sim.globals().time < maxtime - eps {
         // output k is due at k·interval, so a run and its restarts share one schedule
         let next = ((out + 1) as f64 * interval).min(maxtime);
-        while sim.globals().time < next - eps {
-            let left = next - sim.globals().time;
-            if left < sim.dem.dt * (1.0 + 1e-9) {
-                sim.advance(left, hooks)?;
-            } else {
-                sim.step(hooks)?;
-            }
-            progress.update(sim.globals().time, sim.globals().step);
-        }
+        sim.run_until(next, hooks, |g| progress.update(g.time, g.step))?;
         out += 1;
         sim.data.globals.out_step = out;
         let t0 = Instant::now();
