@@ -151,9 +151,9 @@ impl Located<DVec3> for Predicted {
 struct ContactSum<'a> {
     count: &'a mut u32,
     history: &'a mut History,
-    /// The history as it was before this evaluation (the first `held` slots are in use).
-    old_touching: [u64; MAX_CONTACTS],
-    old_springs: [DVec3; MAX_CONTACTS],
+    /// The history as it was before this evaluation, if it held any spring (the first `held`
+    /// slots are in use); a grain that touched nothing copies nothing.
+    old: Option<History>,
     held: usize,
     radius: f64,
     force: DVec3,
@@ -167,17 +167,11 @@ impl<'a> ContactSum<'a> {
     #[inline(always)]
     fn new<S: DemScheme>(count: &'a mut u32, history: &'a mut History, radius: f64) -> Self {
         let held = held::<S>(*count);
-        let (mut old_touching, mut old_springs) =
-            ([NO_CONTACT; MAX_CONTACTS], [DVec3::ZERO; MAX_CONTACTS]);
-        if held > 0 {
-            old_touching[..held].copy_from_slice(&history.touching[..held]);
-            old_springs[..held].copy_from_slice(&history.springs[..held]);
-        }
+        let old = (held > 0).then(|| *history);
         ContactSum {
             count,
             history,
-            old_touching,
-            old_springs,
+            old,
             held,
             radius,
             force: DVec3::ZERO,
@@ -189,10 +183,13 @@ impl<'a> ContactSum<'a> {
     /// The tangential spring towards body `tag` before this evaluation (zero if none).
     #[inline(always)]
     fn old_spring(&self, tag: u64) -> DVec3 {
-        self.old_touching[..self.held]
+        let Some(old) = &self.old else {
+            return DVec3::ZERO;
+        };
+        old.touching[..self.held]
             .iter()
             .position(|&t| t == tag)
-            .map_or(DVec3::ZERO, |k| self.old_springs[k])
+            .map_or(DVec3::ZERO, |k| old.springs[k])
     }
 
     /// Add the force of one body (tag `other`, contact `c`, reduced mass and radius, angular
