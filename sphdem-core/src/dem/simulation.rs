@@ -65,6 +65,11 @@ struct History {
 }
 
 impl History {
+    const EMPTY: History = History {
+        touching: [NO_CONTACT; MAX_CONTACTS],
+        springs: [DVec3::ZERO; MAX_CONTACTS],
+    };
+
     fn of(g: &DemParticle) -> Self {
         History {
             touching: g.touching,
@@ -96,8 +101,10 @@ struct Working {
     /// `MAX_CONTACTS` only on the way to an error), apart from the histories so that a grain
     /// touching nothing never reads its history.
     contacts: Vec<u32>,
-    /// One per owned grain.
+    /// One per owned grain: the histories of the last contact evaluation, and the buffer the
+    /// next one writes (the two swap after each evaluation, so no history is ever copied).
     history: Vec<History>,
+    next: Vec<History>,
 }
 
 /// What a grain's contacts read of the other body: its position, radius, mass and tag, and its
@@ -147,14 +154,13 @@ impl Located<DVec3> for Predicted {
 }
 
 /// The contact sum of one grain a: the force and torque of the bodies it touches, and its new
-/// contact history, written over the old one, which is read from a copy.
+/// contact history, written into the other buffer.
 struct ContactSum<'a> {
     count: &'a mut u32,
-    history: &'a mut History,
-    /// The history as it was before this evaluation, if it held any spring (the first `held`
-    /// slots are in use); a grain that touched nothing copies nothing.
-    old: Option<History>,
+    /// The history before this evaluation (the first `held` slots are in use).
+    old: &'a History,
     held: usize,
+    new: &'a mut History,
     radius: f64,
     force: DVec3,
     torque: DVec3,
@@ -162,17 +168,20 @@ struct ContactSum<'a> {
 }
 
 impl<'a> ContactSum<'a> {
-    /// An empty sum for a grain of radius `radius`, holding a copy of its history (copied only
-    /// if it has one).
+    /// An empty sum for a grain of radius `radius` that touched `count` bodies with the history
+    /// `old`, writing its new count over `count` and its new history into `new`.
     #[inline(always)]
-    fn new<S: DemScheme>(count: &'a mut u32, history: &'a mut History, radius: f64) -> Self {
-        let held = held::<S>(*count);
-        let old = (held > 0).then(|| *history);
+    fn new<S: DemScheme>(
+        count: &'a mut u32,
+        old: &'a History,
+        new: &'a mut History,
+        radius: f64,
+    ) -> Self {
         ContactSum {
+            held: held::<S>(*count),
             count,
-            history,
             old,
-            held,
+            new,
             radius,
             force: DVec3::ZERO,
             torque: DVec3::ZERO,
@@ -183,13 +192,10 @@ impl<'a> ContactSum<'a> {
     /// The tangential spring towards body `tag` before this evaluation (zero if none).
     #[inline(always)]
     fn old_spring(&self, tag: u64) -> DVec3 {
-        let Some(old) = &self.old else {
-            return DVec3::ZERO;
-        };
-        old.touching[..self.held]
+        self.old.touching[..self.held]
             .iter()
             .position(|&t| t == tag)
-            .map_or(DVec3::ZERO, |k| old.springs[k])
+            .map_or(DVec3::ZERO, |k| self.old.springs[k])
     }
 
     /// Add the force of one body (tag `other`, contact `c`, reduced mass and radius, angular
@@ -220,8 +226,8 @@ impl<'a> ContactSum<'a> {
             self.torque += (c.n * -self.radius).cross(ft);
             let k = self.contacts;
             if k < MAX_CONTACTS {
-                self.history.touching[k] = other;
-                self.history.springs[k] = spring;
+                self.new.touching[k] = other;
+                self.new.springs[k] = spring;
             }
         }
         if S::ROLLING {
@@ -230,9 +236,9 @@ impl<'a> ContactSum<'a> {
         self.contacts += 1;
     }
 
-    /// Store the sum: the grain's accelerations (a moving grain only) with gravity, its contact
-    /// count, and free slots behind its new history. True if it touches more bodies than the
-    /// history holds (with friction).
+    /// Store the sum: the grain's accelerations (a moving grain only) with gravity and its
+    /// contact count (the slots of the new history beyond it are stale, never read). True if it
+    /// touches more bodies than the history holds (with friction).
     #[inline(always)]
     fn finish<S: DemScheme>(self, motion: &mut DemMotion, body: &Body, gravity: DVec3) -> bool {
         if body.iam == Kind::Dem {
@@ -240,11 +246,6 @@ impl<'a> ContactSum<'a> {
             motion.torque = self.torque / body.inertia;
         }
         *self.count = self.contacts as u32;
-        let h = self.history;
-        for k in held::<S>(*self.count)..self.held {
-            h.touching[k] = NO_CONTACT;
-            h.springs[k] = DVec3::ZERO;
-        }
         S::FRICTION && self.contacts > MAX_CONTACTS
     }
 }
@@ -474,12 +475,14 @@ impl<S: DemScheme> DemSimulation<S> {
             .par_extend(locals.par_iter().map(|g| g.contacts as u32));
         w.history.clear();
         w.history.par_extend(locals.par_iter().map(History::of));
+        w.next.clear();
+        w.next.resize(locals.len(), History::EMPTY);
     }
 
     /// Write the working state back into the grains (ghosts included).
     fn check_in(&mut self) {
         let w = &self.work;
-        let n = w.history.len();
+        let n = w.contacts.len();
         self.data
             .all_mut()
             .par_iter_mut()
@@ -488,10 +491,13 @@ impl<S: DemScheme> DemSimulation<S> {
             .for_each(|(i, (g, m))| {
                 g.set_ghost(m);
                 if i < n {
-                    let h = &w.history[i];
+                    // the slots in use, then free ones
+                    let (h, held) = (&w.history[i], held::<S>(w.contacts[i]));
                     g.contacts = w.contacts[i] as f64;
-                    g.touching = h.touching;
-                    g.springs = h.springs;
+                    g.touching = History::EMPTY.touching;
+                    g.springs = History::EMPTY.springs;
+                    g.touching[..held].copy_from_slice(&h.touching[..held]);
+                    g.springs[..held].copy_from_slice(&h.springs[..held]);
                 }
             });
     }
@@ -505,7 +511,7 @@ impl<S: DemScheme> DemSimulation<S> {
         let t1 = Instant::now();
         self.contact_forces(dt)?;
         self.data.globals.timers.force += t1.elapsed().as_secs_f64();
-        let n = self.work.history.len();
+        let n = self.work.contacts.len();
         hooks.after_forces(Grains {
             motion: &mut self.work.motion[..n],
             bodies: &self.work.bodies[..n],
@@ -550,7 +556,7 @@ impl<S: DemScheme> DemSimulation<S> {
     /// finite, so the rebuild's check names it).
     fn kick_drift(&mut self, dt: f64) -> f64 {
         let half = 0.5 * dt;
-        let n = self.work.history.len();
+        let n = self.work.contacts.len();
         let built = self.data.built_positions();
         let (motion, bodies) = (&mut self.work.motion[..n], &self.work.bodies[..n]);
         let displacement = |m: &DemMotion, r0: Option<&DVec3>| -> f64 {
@@ -580,7 +586,7 @@ impl<S: DemScheme> DemSimulation<S> {
     /// Step 3: the second half kick. Returns true if every owned grain's motion is finite.
     fn kick(&mut self, dt: f64) -> bool {
         let half = 0.5 * dt;
-        let n = self.work.history.len();
+        let n = self.work.contacts.len();
         let (motion, bodies) = (&mut self.work.motion[..n], &self.work.bodies[..n]);
         motion
             .par_iter_mut()
@@ -609,15 +615,15 @@ impl<S: DemScheme> DemSimulation<S> {
         );
         let (walls, gravity, data) = (&self.walls, p.gravity, &self.data);
         let (predicted, bodies) = (&w.predicted, &w.bodies);
-        let n = w.history.len();
+        let n = w.contacts.len();
         let overflow = w.motion[..n]
             .par_iter_mut()
             .zip(w.contacts.par_iter_mut())
-            .zip(w.history.par_iter_mut())
+            .zip(w.history.par_iter().zip(w.next.par_iter_mut()))
             .enumerate()
-            .filter_map(|(i, ((motion, count), history))| {
+            .filter_map(|(i, ((motion, count), (old, new)))| {
                 let a = predicted[i];
-                let mut sum = ContactSum::new::<S>(count, history, a.radius);
+                let mut sum = ContactSum::new::<S>(count, old, new, a.radius);
                 if !S::NO_DEM_CONTACTS {
                     for n in data.packed_neighbours(predicted, i) {
                         let b = n.p;
@@ -640,6 +646,7 @@ impl<S: DemScheme> DemSimulation<S> {
                 sum.finish::<S>(motion, &bodies[i], gravity).then_some(i)
             })
             .min();
+        std::mem::swap(&mut w.history, &mut w.next);
         let local = match overflow {
             Some(i) => Err(SimError::BlowUp {
                 step: self.data.globals.step,
@@ -664,7 +671,7 @@ impl<S: DemScheme> DemSimulation<S> {
     /// and no rotation, so the grains move as one rigid block. The sum over ranks adds the ranks'
     /// partial sums, so a block run is bit-identical on any number of threads but not of ranks.
     fn block_motion(&mut self) {
-        let n = self.work.history.len();
+        let n = self.work.contacts.len();
         let (motion, bodies) = (&mut self.work.motion[..n], &self.work.bodies[..n]);
         let mut sum = [0.0; 4];
         for (m, b) in motion
