@@ -104,6 +104,7 @@ pub struct Apexes {
 }
 
 impl DemHooks for Apexes {
+    const AFTER_FORCES: bool = false;
     fn after_step(&mut self, grains: Grains<'_>) {
         let p = grains.motion[0];
         if self.last_vz > 0.0 && p.v.z <= 0.0 {

@@ -46,6 +46,9 @@ pub struct Grains<'a> {
 
 /// Code a DEM project inserts into the step.
 pub trait DemHooks {
+    /// False if [`DemHooks::after_forces`] does nothing: the second half kick then runs inside
+    /// the contact sum, one pass over the grains fewer.
+    const AFTER_FORCES: bool = true;
     /// After the contact forces and gravity, before the second half kick: accelerations added
     /// to `f` here act on this step. Positions are at the full step, velocities at the half step.
     fn after_forces(&mut self, _grains: Grains<'_>) {}
@@ -54,7 +57,9 @@ pub trait DemHooks {
 }
 
 /// Hooks that do nothing.
-impl DemHooks for crate::hooks::NoHooks {}
+impl DemHooks for crate::hooks::NoHooks {
+    const AFTER_FORCES: bool = false;
+}
 
 /// The tangential springs of one grain (with friction), towards the bodies it touched at the
 /// last contact evaluation, in the order of the contact sum (by tag: grains, then walls).
@@ -110,13 +115,16 @@ struct Working {
 /// What a grain's contacts read of the other body: its position, radius, mass and tag, and its
 /// velocities predicted to the full step, v + (Δt/2) a and ω + (Δt/2) α (see the module
 /// documentation). Packed for all grains, ghosts included, once per contact evaluation.
+/// Position and radius come first (`repr(C)`, 96 bytes): the neighbour test of a candidate reads
+/// one cache line.
 #[derive(Copy, Clone, Debug, Default)]
+#[repr(C)]
 struct Predicted {
     r: DVec3,
-    v: DVec3,
-    omega: DVec3,
     radius: f64,
+    v: DVec3,
     mass: f64,
+    omega: DVec3,
     tag: u64,
 }
 
@@ -312,7 +320,8 @@ impl<S: DemScheme> DemSimulation<S> {
             sim.data.halo().agree(overlap)?;
             let dt = sim.dem.dt;
             sim.check_out();
-            sim.contact_forces(dt)?;
+            sim.predict(0, 0.5 * dt);
+            sim.contact_forces(dt, false)?;
             sim.data.sync_ghost_states(&mut sim.work.motion);
             sim.check_in();
         }
@@ -397,8 +406,8 @@ impl<S: DemScheme> DemSimulation<S> {
 
     /// One DEM step of Δt = `DEM_DT` (velocity Verlet with rotation), with the project's hooks.
     pub fn step(&mut self, hooks: &mut impl DemHooks) -> Result<(), SimError> {
-        let dt = self.dem.dt;
-        self.run(hooks, |_| Some(dt))
+        let mut once = Some(self.dem.dt);
+        self.run(hooks, |_| once.take())
     }
 
     /// Sub-step the DEM stage over `interval` (a fluid step): n = ⌈interval/DEM_DT⌉ steps of
@@ -477,6 +486,7 @@ impl<S: DemScheme> DemSimulation<S> {
         w.history.par_extend(locals.par_iter().map(History::of));
         w.next.clear();
         w.next.resize(locals.len(), History::EMPTY);
+        w.predicted.resize(all.len(), Predicted::default());
     }
 
     /// Write the working state back into the grains (ghosts included).
@@ -502,22 +512,26 @@ impl<S: DemScheme> DemSimulation<S> {
             });
     }
 
-    fn step_by(&mut self, dt: f64, hooks: &mut impl DemHooks) -> Result<(), SimError> {
+    fn step_by<H: DemHooks>(&mut self, dt: f64, hooks: &mut H) -> Result<(), SimError> {
         let t0 = Instant::now();
         let moved = self.kick_drift(dt);
         let t1 = Instant::now();
-        self.refresh(moved)?;
+        self.refresh(moved, 0.5 * dt)?;
         self.data.globals.timers.rebuild += t1.elapsed().as_secs_f64();
         let t1 = Instant::now();
-        self.contact_forces(dt)?;
+        // the second half kick runs inside the contact sum when nothing comes between them
+        let fused = !H::AFTER_FORCES && !S::DEM_BLOCK;
+        let mut sound = self.contact_forces(dt, fused)?;
         self.data.globals.timers.force += t1.elapsed().as_secs_f64();
         let n = self.work.contacts.len();
-        hooks.after_forces(Grains {
-            motion: &mut self.work.motion[..n],
-            bodies: &self.work.bodies[..n],
-            globals: &self.data.globals,
-        });
-        let sound = self.kick(dt);
+        if !fused {
+            hooks.after_forces(Grains {
+                motion: &mut self.work.motion[..n],
+                bodies: &self.work.bodies[..n],
+                globals: &self.data.globals,
+            });
+            sound = self.kick(dt);
+        }
         self.data.globals.time += dt;
         self.data.globals.step += 1;
         self.data.globals.dt = dt;
@@ -537,28 +551,42 @@ impl<S: DemScheme> DemSimulation<S> {
     }
 
     /// Bring the lists and ghosts up to date after the drift, given the largest displacement
-    /// of an owned grain since the last rebuild: the ghosts' motion is refreshed while the
-    /// lists hold, else the grains are written back, rebuilt and checked out again.
-    fn refresh(&mut self, moved: f64) -> Result<(), SimError> {
+    /// of an owned grain since the last rebuild: while the lists hold, the ghosts' motion is
+    /// refreshed and their predicted state computed (the owned grains' comes from the drift);
+    /// else the grains are written back, rebuilt and checked out again, and every predicted
+    /// state computed. `half` = Δt/2.
+    fn refresh(&mut self, moved: f64, half: f64) -> Result<(), SimError> {
         let moved = -self.data.halo().min_all(-moved);
         if self.data.lists_hold(moved) {
             self.data.sync_ghost_states(&mut self.work.motion);
+            self.predict(self.work.contacts.len(), half);
             return Ok(());
         }
         self.check_in();
         self.data.rebuild()?;
         self.check_out();
+        self.predict(0, half);
         Ok(())
     }
 
-    /// Step 1: half kick with the last accelerations, then drift. Returns the largest
-    /// displacement of an owned grain since the last rebuild (infinite if a position is not
-    /// finite, so the rebuild's check names it).
+    /// The predicted state (see [`Predicted`]) of every grain from index `from` on, `half` = Δt/2.
+    fn predict(&mut self, from: usize, half: f64) {
+        let w = &mut self.work;
+        w.predicted[from..]
+            .par_iter_mut()
+            .zip(w.motion[from..].par_iter().zip(w.bodies[from..].par_iter()))
+            .for_each(|(p, (m, b))| *p = Predicted::of::<S>(m, b, half));
+    }
+
+    /// Step 1: half kick with the last accelerations, then drift, and the owned grains'
+    /// predicted state. Returns the largest displacement of an owned grain since the last
+    /// rebuild (infinite if a position is not finite, so the rebuild's check names it).
     fn kick_drift(&mut self, dt: f64) -> f64 {
         let half = 0.5 * dt;
         let n = self.work.contacts.len();
         let built = self.data.built_positions();
-        let (motion, bodies) = (&mut self.work.motion[..n], &self.work.bodies[..n]);
+        let w = &mut self.work;
+        let (motion, bodies) = (&mut w.motion[..n], &w.bodies[..n]);
         let displacement = |m: &DemMotion, r0: Option<&DVec3>| -> f64 {
             let d2 = r0.map_or(f64::INFINITY, |r0| (m.r - *r0).length_squared());
             if d2.is_nan() {
@@ -569,14 +597,15 @@ impl<S: DemScheme> DemSimulation<S> {
         };
         motion
             .par_iter_mut()
-            .zip(bodies.par_iter())
+            .zip(bodies.par_iter().zip(w.predicted[..n].par_iter_mut()))
             .enumerate()
-            .map(|(i, (m, b))| {
+            .map(|(i, (m, (b, p)))| {
                 if !S::FIXED_DEM && b.iam == Kind::Dem {
                     m.v += m.f * half;
                     m.omega += m.torque * half;
                     m.r += m.v * dt;
                 }
+                *p = Predicted::of::<S>(m, b, half);
                 displacement(m, built.get(i))
             })
             .reduce(|| 0.0, f64::max)
@@ -591,37 +620,27 @@ impl<S: DemScheme> DemSimulation<S> {
         motion
             .par_iter_mut()
             .zip(bodies.par_iter())
-            .map(|(m, b)| {
-                if !S::FIXED_DEM && b.iam == Kind::Dem {
-                    m.v += m.f * half;
-                    m.omega += m.torque * half;
-                }
-                m.r.is_finite() && m.v.is_finite() && m.omega.is_finite() && m.f.is_finite()
-            })
+            .map(|(m, b)| second_half_kick::<S>(m, b, half))
             .reduce(|| true, |a, b| a && b)
     }
 
-    /// Step 2: the accelerations of every grain from its contacts, the walls and gravity.
-    fn contact_forces(&mut self, dt: f64) -> Result<(), SimError> {
+    /// Step 2: the accelerations of every grain from its contacts, the walls and gravity, from
+    /// the predicted states; with `kick`, each grain's second half kick (step 3) follows its
+    /// sum at once. Returns true if every owned grain's motion is finite (checked with `kick`
+    /// only).
+    fn contact_forces(&mut self, dt: f64, kick: bool) -> Result<bool, SimError> {
         let p = DemParams { dt, ..self.dem };
         let half = 0.5 * dt;
         let w = &mut self.work;
-        w.predicted.clear();
-        w.predicted.par_extend(
-            w.motion
-                .par_iter()
-                .zip(w.bodies.par_iter())
-                .map(|(m, b)| Predicted::of::<S>(m, b, half)),
-        );
         let (walls, gravity, data) = (&self.walls, p.gravity, &self.data);
         let (predicted, bodies) = (&w.predicted, &w.bodies);
         let n = w.contacts.len();
-        let overflow = w.motion[..n]
+        let (overflow, sound) = w.motion[..n]
             .par_iter_mut()
             .zip(w.contacts.par_iter_mut())
             .zip(w.history.par_iter().zip(w.next.par_iter_mut()))
             .enumerate()
-            .filter_map(|(i, ((motion, count), (old, new)))| {
+            .map(|(i, ((motion, count), (old, new)))| {
                 let a = predicted[i];
                 let mut sum = ContactSum::new::<S>(count, old, new, a.radius);
                 if !S::NO_DEM_CONTACTS {
@@ -643,9 +662,20 @@ impl<S: DemScheme> DemSimulation<S> {
                     let tag = WALL_TAG + k as u64;
                     sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
                 }
-                sum.finish::<S>(motion, &bodies[i], gravity).then_some(i)
+                let overflow = sum.finish::<S>(motion, &bodies[i], gravity).then_some(i);
+                let sound = !kick || second_half_kick::<S>(motion, &bodies[i], half);
+                (overflow, sound)
             })
-            .min();
+            .reduce(
+                || (None, true),
+                |(o1, s1), (o2, s2)| {
+                    let first = match (o1, o2) {
+                        (Some(i), Some(j)) => Some(i.min(j)),
+                        (i, j) => i.or(j),
+                    };
+                    (first, s1 && s2)
+                },
+            );
         std::mem::swap(&mut w.history, &mut w.next);
         let local = match overflow {
             Some(i) => Err(SimError::BlowUp {
@@ -664,7 +694,7 @@ impl<S: DemScheme> DemSimulation<S> {
         if S::DEM_BLOCK {
             self.block_motion();
         }
-        Ok(())
+        Ok(sound)
     }
 
     /// `DEM_BLOCK`: every moving grain takes the mean acceleration of all (summed over the ranks)
@@ -695,4 +725,15 @@ impl<S: DemScheme> DemSimulation<S> {
             m.torque = DVec3::ZERO;
         }
     }
+}
+
+/// The second half kick of one grain (a moving one: v ← v + (Δt/2) a, ω ← ω + (Δt/2) α,
+/// `half` = Δt/2). Returns true if its motion is finite.
+#[inline(always)]
+fn second_half_kick<S: DemScheme>(m: &mut DemMotion, b: &Body, half: f64) -> bool {
+    if !S::FIXED_DEM && b.iam == Kind::Dem {
+        m.v += m.f * half;
+        m.omega += m.torque * half;
+    }
+    m.r.is_finite() && m.v.is_finite() && m.omega.is_finite() && m.f.is_finite()
 }

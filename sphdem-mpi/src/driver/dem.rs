@@ -98,6 +98,8 @@ pub fn write_dem_initial<S: DemScheme>(
 pub struct DemReport {
     /// Steps taken.
     pub steps: u64,
+    /// The phase timers of this rank (seconds).
+    pub timers: sphdem_core::globals::Timers,
     /// Number of grains on all ranks.
     pub grains: usize,
     /// Wall-clock seconds spent stepping (excluding file output), on rank 0.
@@ -108,6 +110,23 @@ pub struct DemReport {
     pub split: Vec<usize>,
     /// This process's rank.
     pub rank: usize,
+}
+
+impl DemReport {
+    /// Where this rank's stepping time went, one line: the contact sums (with the second half
+    /// kick when it is fused into them), the neighbour refresh (ghost motion, rebuilds; the
+    /// halo's share of it) and the rest (kicks, drift, checks), as shares of the step time.
+    pub fn phases(&self) -> String {
+        let t = &self.timers;
+        let share = |x: f64| 100.0 * x / t.step.max(f64::MIN_POSITIVE);
+        format!(
+            "time per step: contacts {:.0} %, lists and ghosts {:.0} % (halo {:.0} %), kicks and drift {:.0} %",
+            share(t.force),
+            share(t.rebuild),
+            share(t.halo),
+            share(t.step - t.force - t.rebuild)
+        )
+    }
 }
 
 /// Run a DEM project as `run NAME STEP OUT` does, on every rank of the job (one process without
@@ -204,6 +223,7 @@ fn run_dem_on<S: DemScheme>(
     let g = sim.globals();
     Ok(DemReport {
         steps: g.step - step0,
+        timers: g.timers,
         grains: count[0] as usize,
         step_seconds: g.timers.step,
         last_output: out,

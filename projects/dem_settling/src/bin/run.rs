@@ -37,4 +37,5 @@ fn main() {
         packing_fraction(&last.particles, last.params.rmax[0]),
         last.globals.time
     );
+    println!("{}", report.phases());
 }
