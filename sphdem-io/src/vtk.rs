@@ -110,25 +110,15 @@ pub enum Encoding {
     Base64,
 }
 
-/// Standard base64 (RFC 4648) of `bytes`, appended to `out`.
+/// Standard base64 (RFC 4648, padded) of `bytes`, appended to `out`.
 fn base64(bytes: &[u8], out: &mut Vec<u8>) {
-    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    for c in bytes.chunks(3) {
-        let b = [c[0], *c.get(1).unwrap_or(&0), *c.get(2).unwrap_or(&0)];
-        let n = (b[0] as u32) << 16 | (b[1] as u32) << 8 | b[2] as u32;
-        out.push(A[(n >> 18) as usize & 63]);
-        out.push(A[(n >> 12) as usize & 63]);
-        out.push(if c.len() > 1 {
-            A[(n >> 6) as usize & 63]
-        } else {
-            b'='
-        });
-        out.push(if c.len() > 2 {
-            A[n as usize & 63]
-        } else {
-            b'='
-        });
-    }
+    use base64::Engine;
+    let start = out.len();
+    let len = base64::encoded_len(bytes.len(), true).expect("an array block fits in memory");
+    out.resize(start + len, 0);
+    base64::engine::general_purpose::STANDARD
+        .encode_slice(bytes, &mut out[start..])
+        .expect("the output was sized by encoded_len");
 }
 
 /// The content of one `.vtu` file: points, per-point arrays and field data.
@@ -292,7 +282,7 @@ impl Vtu {
         loop {
             match reader.read_event() {
                 Ok(Event::Start(el)) => {
-                    let name = String::from_utf8_lossy(el.name().as_ref()).into_owned();
+                    let name = el.name().as_ref().to_owned();
                     if matches!(
                         name.as_str(),
                         "FieldData" | "PointData" | "Points" | "Cells"
@@ -300,13 +290,13 @@ impl Vtu {
                         section = name;
                     }
                 }
-                Ok(Event::Empty(el)) if el.name().as_ref() == b"DataArray" => {
+                Ok(Event::Empty(el)) if el.name().as_ref() == "DataArray" => {
                     let mut attrs = HashMap::new();
                     for a in el.attributes() {
                         let a = a.map_err(|_| corrupt("bad attribute"))?;
                         attrs.insert(
-                            String::from_utf8_lossy(a.key.as_ref()).into_owned(),
-                            String::from_utf8_lossy(&a.value).into_owned(),
+                            a.key.as_ref().to_owned(),
+                            a.value.into_owned(),
                         );
                     }
                     let get = |k: &str| attrs.get(k).cloned().unwrap_or_default();
