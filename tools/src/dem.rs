@@ -3,7 +3,7 @@
 //! (head-on and oblique impacts against the rigid-body Coulomb solution) and
 //! `bench dem_settling` (particle-steps/s of the settling bed on one thread and on all threads).
 
-use crate::plot::{Plot, Series, PALETTE};
+use crate::figures;
 use dem_bounce::{exact_apex, reference_apexes, Apexes, Bounce};
 use dem_impacts::Impacts;
 use dem_settling::Settling;
@@ -71,6 +71,7 @@ pub fn validate_bounce(e: f64, dir: &Path) -> Result<bool, DriverError> {
         "  apex   t (s)     gap (m)      e^(2n) h0    error     reference   error     bounce e    reference e"
     );
     let mut worst: f64 = 0.0;
+    let mut bounces = Vec::new();
     let h0 = dem_bounce::custom_constants::DROP_HEIGHT;
     let (mut last, mut last_ref) = (h0, h0);
     for (k, (t, h)) in apexes.apexes.iter().take(n).enumerate() {
@@ -85,8 +86,20 @@ pub fn validate_bounce(e: f64, dir: &Path) -> Result<bool, DriverError> {
             reference[k],
             100.0 * (h / reference[k] - 1.0),
         );
+        bounces.push(figures::Bounce {
+            apex: (*h, reference[k], rigid),
+            restitution: (e_k, e_ref),
+        });
         (last, last_ref) = (*h, reference[k]);
     }
+    let png = dir.join("dem_bounce_apexes.png");
+    figures::dem_bounce(
+        &png,
+        &format!("DEM sphere bouncing on a floor, d = 1 mm, h₀ = 10 d, e = {e}"),
+        e,
+        &bounces,
+    )?;
+    println!("  plot: {}", png.display());
     println!(
         "  {} steps in {:.2} s; files in {}",
         report.steps,
@@ -204,40 +217,24 @@ pub fn validate_impacts(e: f64, mu: f64, dir: &Path) -> Result<bool, DriverError
         );
     }
     let png = dir.join("dem_impacts_rebound.png");
-    let curve = |f: &dyn Fn(&dem_impacts::Oblique) -> f64| -> Vec<(f64, f64)> {
-        sweep.iter().map(|o| (o.theta_deg, f(o))).collect()
-    };
-    Plot {
-        title: format!("Oblique impacts e {e} mu {mu}"),
-        x_label: "incidence angle from the normal (deg)".into(),
-        y_label: "rebound angle (deg), spin wR/v x 100".into(),
-        log_x: false,
-        log_y: false,
-        series: vec![
-            Series::line(
-                "sphdem rebound angle",
-                curve(&|o| o.rebound_deg.0),
-                PALETTE[0],
-            ),
-            Series::line(
-                "rigid body rebound angle",
-                curve(&|o| o.rebound_deg.1),
-                PALETTE[1],
-            ),
-            Series::line(
-                "sphdem spin",
-                curve(&|o| 100.0 * o.spin.0 / 0.4),
-                PALETTE[2],
-            ),
-            Series::line(
-                "rigid body spin",
-                curve(&|o| 100.0 * o.spin.1 / 0.4),
-                PALETTE[3],
-            ),
-        ],
-    }
-    .write(&png)
-    .map_err(|err| DriverError::Usage(format!("{}: {err}", png.display())))?;
+    let speed = dem_impacts::custom_constants::SPEED;
+    let points: Vec<_> = sweep
+        .iter()
+        .map(|o| {
+            (
+                o.theta_deg,
+                o.rebound_deg,
+                (o.spin.0 / speed, o.spin.1 / speed),
+            )
+        })
+        .collect();
+    figures::dem_impacts(
+        &png,
+        &format!(
+            "Oblique DEM impacts on a wall (Chung & Ooi 2011), e = {e}, μ = {mu}, v = {speed} m/s"
+        ),
+        &points,
+    )?;
     println!("  plot: {}", png.display());
     let ok =
         (rebound - e_pair).abs() < 1e-3 && (energy - e_pair * e_pair).abs() < 1e-3 && worst < 0.01;

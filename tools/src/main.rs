@@ -7,16 +7,21 @@
 //! - `sphdem stress taylor_green`: sweep the CFL factor and the initial-position noise and report
 //!   where runs stay stable and bounded;
 //! - `sphdem scale taylor_green --nx 400 --ranks 1,2,4`: strong scaling under MPI;
+//! - `sphdem inspect NAME STEP`: what a restart file holds;
+//! - `sphdem compare pysph taylor_green --nx 50`: PySPH's EDAC against sphdem on one core;
 //! - `sphdem new-project NAME`: copy a project under a new name.
+//!
+//! Every command that measures writes a PNG picture of what it measured (see `figures`).
 
+mod compare;
 mod dem;
-mod font;
+mod figures;
+mod inspect;
 mod plot;
-mod png;
+mod poiseuille;
 mod scale;
 
 use clap::{Parser, Subcommand, ValueEnum};
-use plot::{Plot, Series, PALETTE};
 use sphdem_io::{globals_file, naming};
 use sphdem_mpi::driver::{
     exit_on_error, join_thread_pool, run, write_initial, DriverError, RunArgs, SetupArgs,
@@ -44,6 +49,9 @@ enum CaseName {
     /// The Taylor–Green vortex (projects/taylor_green)
     #[value(name = "taylor_green")]
     TaylorGreen,
+    /// Start-up of plane Poiseuille flow (projects/poiseuille; validate)
+    #[value(name = "poiseuille")]
+    Poiseuille,
     /// A DEM sphere bouncing on a floor (projects/dem_bounce; validate)
     #[value(name = "dem_bounce")]
     DemBounce,
@@ -53,6 +61,14 @@ enum CaseName {
     /// 28 224 frictional grains settling onto a floor (projects/dem_settling; bench)
     #[value(name = "dem_settling")]
     DemSettling,
+}
+
+/// Codes `compare` can run.
+#[derive(Copy, Clone, Debug, ValueEnum)]
+enum OtherCode {
+    /// PySPH 1.0b2 (EDAC scheme), installed with pip into a venv under target/
+    #[value(name = "pysph")]
+    Pysph,
 }
 
 #[derive(Subcommand)]
@@ -67,7 +83,8 @@ enum Command {
         /// Directory for the run's files and the plot
         #[arg(long, default_value = "validation")]
         dir: PathBuf,
-        /// Largest acceptable relative error of max|v| at the end (Taylor–Green)
+        /// Largest acceptable relative error of max|v| at the end (Taylor–Green); of u, relative
+        /// to u_max, at the end (Poiseuille)
         #[arg(long, default_value_t = 0.02)]
         bound: f64,
         /// Coefficient of restitution (dem_bounce; default 0.5; dem_impacts: of the wall impacts,
@@ -131,6 +148,27 @@ enum Command {
         #[arg(long, default_value = "projects")]
         projects: PathBuf,
     },
+    /// What a restart file holds: time, step, dt, particles by kind, pieces, parameters
+    Inspect {
+        /// The run's base name (as given to setup or run, with its directory)
+        name: String,
+        /// The output number of the restart
+        step: u64,
+    },
+    /// Run another code's version of a case and sphdem's, one after the other on one core, and
+    /// print both speeds, both errors and the ratio (installs the other code under target/)
+    Compare {
+        /// The other code
+        code: OtherCode,
+        /// The case
+        case: CaseName,
+        /// Particles per side
+        #[arg(long, default_value_t = 50)]
+        nx: usize,
+        /// Directory for both runs' files
+        #[arg(long, default_value = "compare")]
+        dir: PathBuf,
+    },
     /// Sweep the CFL factor and the initial noise; report the stable region
     Stress {
         /// The case
@@ -155,6 +193,14 @@ enum Command {
         #[arg(long, default_value = "stress")]
         dir: PathBuf,
     },
+}
+
+impl CaseName {
+    /// The name on the command line.
+    fn name(self) -> String {
+        self.to_possible_value()
+            .map_or_else(String::new, |v| v.get_name().to_string())
+    }
 }
 
 fn io_err(path: &Path, e: impl std::fmt::Display) -> DriverError {
@@ -243,41 +289,18 @@ fn validate(nx: usize, dir: &Path, bound: f64) -> Result<bool, DriverError> {
         report.steps as f64 * report.particles as f64 / report.step_seconds
     );
     let png = dir.join("taylor_green_decay.png");
-    Plot {
-        title: format!("Taylor-Green Re {} nx {nx}", case.re),
-        x_label: "time".into(),
-        y_label: "max|v| / max|v|(0), KE / KE(0)".into(),
-        log_x: false,
-        log_y: true,
-        series: vec![
-            Series::line(
-                "sphdem max|v|",
-                t.iter().zip(&v).map(|(t, v)| (*t, v / v0)).collect(),
-                PALETTE[0],
-            ),
-            Series::line(
-                "exact exp(-8 pi2 nu t)",
-                t.iter().map(|t| (*t, exact_decay(*t, nu))).collect(),
-                PALETTE[1],
-            ),
-            Series::line(
-                "sphdem KE",
-                t.iter().zip(&ke).map(|(t, k)| (*t, k / ke[0])).collect(),
-                PALETTE[2],
-            ),
-            Series::line(
-                "exact KE",
-                t.iter()
-                    .map(|t| (*t, exact_decay(*t, nu).powi(2)))
-                    .collect(),
-                PALETTE[3],
-            ),
-        ],
-    }
-    .write(&png)
-    .map_err(|e| io_err(&png, e))?;
+    let exact: Vec<f64> = t.iter().map(|t| exact_decay(*t, nu)).collect();
+    figures::taylor_green_decay(
+        &png,
+        &format!("Taylor–Green vortex, Re = {}, nx = {nx}: decay", case.re),
+        &t,
+        &v,
+        &ke,
+        &exact,
+        bound,
+    )?;
     println!("  plot: {}", png.display());
-    let snapshot = particle_snapshot(&out, report.last_output, &dir, nx)?;
+    let snapshot = particle_snapshot(&out, report.last_output, &dir, &case)?;
     println!("  particles at the end: {}", snapshot.display());
     let ok = err[last].abs() <= bound;
     println!(
@@ -288,41 +311,45 @@ fn validate(nx: usize, dir: &Path, bound: f64) -> Result<bool, DriverError> {
     Ok(ok)
 }
 
-/// A picture of the particles of output `k` of run `out`, coloured by |v|.
-fn particle_snapshot(out: &str, k: u64, dir: &Path, nx: usize) -> Result<PathBuf, DriverError> {
-    let vtu = sphdem_io::vtk::Vtu::read(&naming::output_vtu(out, k, 0))?;
+/// A picture of the particles of output `k` of run `out` of a case at `nx`, coloured by |v|.
+fn particle_snapshot(out: &str, k: u64, dir: &Path, case: &Case) -> Result<PathBuf, DriverError> {
+    let path = naming::output_vtu(out, k, 0);
+    let vtu = sphdem_io::vtk::Vtu::read(&path)?;
+    let missing = |what: &str| io_err(&path, format!("no {what} array; was it written by sphdem?"));
     let r = vtu
         .points
         .as_ref()
-        .map(|p| p.values.to_f64())
-        .unwrap_or_default();
+        .ok_or_else(|| missing("Points"))?
+        .values
+        .to_f64();
     let v = vtu
         .point_array("v")
-        .map(|a| a.values.to_f64())
-        .unwrap_or_default();
-    let speed: Vec<f64> = v
-        .chunks(3)
-        .map(|c| (c[0] * c[0] + c[1] * c[1]).sqrt())
-        .collect();
-    let top = speed.iter().fold(1e-300f64, |m, s| m.max(*s));
-    let png = dir.join("taylor_green_particles.png");
-    Plot {
-        title: format!("particles at the end nx {nx}, colour |v| / max|v|"),
+        .ok_or_else(|| missing("v"))?
+        .values
+        .to_f64();
+    let time = globals_file::read_table(&naming::globals(out, 0))?
+        .column("time")
+        .and_then(|t| t.get(k as usize).copied())
+        .unwrap_or(f64::NAN);
+    let (lo, hi) = (
+        taylor_green::custom_constants::RMIN,
+        taylor_green::custom_constants::RMAX,
+    );
+    let field = plot::Field {
+        points: r.chunks(3).map(|c| (c[0], c[1])).collect(),
+        values: v.chunks(3).map(|c| c[0].hypot(c[1])).collect(),
+        quantity: "speed |v|".into(),
+        spacing: taylor_green::custom_constants::psep(case.nx),
+        bounds: ((lo[0], lo[1]), (hi[0], hi[1])),
         x_label: "x".into(),
         y_label: "y".into(),
-        log_x: false,
-        log_y: false,
-        series: vec![Series {
-            label: "particles".into(),
-            points: r.chunks(3).map(|c| (c[0], c[1])).collect(),
-            colour: PALETTE[0],
-            markers: true,
-            line: false,
-            point_colours: speed.iter().map(|s| plot::colour_map(s / top)).collect(),
-        }],
-    }
-    .write(&png)
-    .map_err(|e| io_err(&png, e))?;
+    };
+    let png = dir.join("taylor_green_particles.png");
+    let title = format!(
+        "Taylor–Green vortex, Re = {}, nx = {}: particles at t = {time:.2}",
+        case.re, case.nx
+    );
+    figures::particles(&png, &title, &field)?;
     Ok(png)
 }
 
@@ -393,36 +420,24 @@ fn bench(nx: &[usize], hfac: f64, dir: &Path) -> Result<(), DriverError> {
         csv.write_record(row.iter().map(|x| format!("{x:.6e}")))
             .map_err(|e| io_err(&csv_path, e))?;
         errs.push(worst);
-        points.push((d.step_seconds, worst));
+        points.push(figures::BenchPoint {
+            nx: n,
+            seconds: d.step_seconds,
+            error: worst,
+        });
     }
     csv.flush().map_err(|e| io_err(&csv_path, e))?;
     if nx.len() > 1 {
         println!("observed order of max|err| in nx: {:.2}", order(nx, &errs));
     }
     let png = dir.join("bench_taylor_green.png");
-    Plot {
-        title: "Taylor-Green Re 100 t 2: run time against error".into(),
-        x_label: "run time (s)".into(),
-        y_label: "max relative error of max|v|".into(),
-        log_x: true,
-        log_y: true,
-        series: vec![Series {
-            label: format!(
-                "sphdem nx {}",
-                nx.iter()
-                    .map(|n| n.to_string())
-                    .collect::<Vec<_>>()
-                    .join(",")
-            ),
-            points,
-            colour: PALETTE[0],
-            markers: true,
-            line: true,
-            point_colours: Vec::new(),
-        }],
-    }
-    .write(&png)
-    .map_err(|e| io_err(&png, e))?;
+    let title =
+        format!(
+        "Taylor–Green vortex, Re = 100, t = 2, h = {hfac} Δx: error against run time ({} thread{})",
+        rayon::current_num_threads(),
+        if rayon::current_num_threads() == 1 { "" } else { "s" }
+    );
+    figures::bench(&png, &title, &points)?;
     println!("csv: {}\nplot: {}", csv_path.display(), png.display());
     Ok(())
 }
@@ -448,10 +463,11 @@ fn stress(
         print!("{c:>11}");
     }
     println!();
-    for &noise in noises {
+    let mut cells = Vec::new();
+    for (j, &noise) in noises.iter().enumerate() {
         print!("{noise:>9}");
         let mut first_unstable = None;
-        for &cfl in cfls {
+        for (i, &cfl) in cfls.iter().enumerate() {
             // one output: dt ≤ MAXTIME/OUTSTEP never binds, so the CFL factor sets the timestep
             let case = Case {
                 nx,
@@ -484,6 +500,16 @@ fn stress(
                 first_unstable = Some(cfl);
             }
             print!("{outcome:>11}");
+            let kind = ["stable", "inaccurate", "unbounded", "blow-up"]
+                .iter()
+                .position(|o| *o == outcome)
+                .unwrap_or(3);
+            let note = if err.is_finite() {
+                format!("{:+.1} %", 100.0 * err)
+            } else {
+                "—".into()
+            };
+            cells.push((i, j, kind, note));
             csv.write_record([
                 cfl.to_string(),
                 noise.to_string(),
@@ -499,7 +525,12 @@ fn stress(
         }
     }
     csv.flush().map_err(|e| io_err(&csv_path, e))?;
-    println!("csv: {}", csv_path.display());
+    let png = dir.join("stress_taylor_green.png");
+    let title = format!(
+        "Taylor–Green vortex, nx = {nx}, t = {maxtime}: stability map (cell: error of max|v|)"
+    );
+    figures::stress(&png, &title, cfls, noises, cells)?;
+    println!("csv: {}\nplot: {}", csv_path.display(), png.display());
     Ok(())
 }
 
@@ -581,6 +612,7 @@ fn main() {
             friction,
         } => match case {
             CaseName::TaylorGreen => validate(*nx, dir, *bound),
+            CaseName::Poiseuille => poiseuille::validate(&dir.join("poiseuille"), *bound),
             CaseName::DemBounce => {
                 dem::validate_bounce(restitution.unwrap_or(0.5), &dir.join("dem_bounce"))
             }
@@ -609,22 +641,37 @@ fn main() {
                 dem::bench_settling(*maxtime, *layers, &dir.join("dem_settling"))
             }
             CaseName::TaylorGreen => bench(nx, *hfac, dir),
-            CaseName::DemBounce | CaseName::DemImpacts => Err(DriverError::Usage(
-                "dem_bounce and dem_impacts are validation cases: use `sphdem validate`".into(),
-            )),
+            CaseName::Poiseuille | CaseName::DemBounce | CaseName::DemImpacts => {
+                Err(DriverError::Usage(format!(
+                    "{} is a validation case: use `sphdem validate {}`",
+                    case.name(),
+                    case.name()
+                )))
+            }
         },
-        Command::Scale {
-            case: CaseName::DemBounce | CaseName::DemImpacts | CaseName::DemSettling,
-            ..
+        Command::Scale { case, .. } | Command::Stress { case, .. }
+            if !matches!(case, CaseName::TaylorGreen) =>
+        {
+            Err(DriverError::Usage(format!(
+                "scale and stress run taylor_green only, not {}",
+                case.name()
+            )))
         }
-        | Command::Stress {
-            case: CaseName::DemBounce | CaseName::DemImpacts | CaseName::DemSettling,
-            ..
-        } => Err(DriverError::Usage(
-            "scale and stress run taylor_green only".into(),
-        )),
+        Command::Compare {
+            code,
+            case,
+            nx,
+            dir,
+        } => match (code, case) {
+            (OtherCode::Pysph, CaseName::TaylorGreen) => compare::pysph_taylor_green(*nx, dir),
+            (_, case) => Err(DriverError::Usage(format!(
+                "compare runs taylor_green only, not {}",
+                case.name()
+            ))),
+        },
+        Command::Inspect { name, step } => inspect::inspect(name, *step).map(|s| print!("{s}")),
         Command::Scale {
-            case: CaseName::TaylorGreen,
+            case: _,
             nx,
             ranks,
             steps,
@@ -637,7 +684,7 @@ fn main() {
             projects,
         } => new_project(name, from, projects),
         Command::Stress {
-            case: CaseName::TaylorGreen,
+            case: _,
             nx,
             maxtime,
             cfl,

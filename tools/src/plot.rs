@@ -1,268 +1,577 @@
-//! Line plots written as PNG files: axes with ticks and numbers, a legend, linear or
-//! logarithmic axes. For "look rather than read" results of validate, bench and stress.
+//! PNG figures through `plotters`: its bitmap backend draws into memory, the `png` crate encodes
+//! the picture and `sphdem_io::atomic` writes it. Text is set in DejaVu Sans, bundled by the
+//! `dejavu` crate (free licence) and rasterised by `ab_glyph`, so no system font is needed.
+//!
+//! [`LineChart`] draws curves and markers on linear or logarithmic axes; [`figure`] lays out a
+//! titled picture of one or more panels; [`Field`] and [`Grid`] draw particles coloured by a
+//! quantity (with a colour bar) and a coloured grid of outcomes.
 
-use crate::font::glyph;
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::colors::colormaps::ViridisRGB;
+use sphdem_mpi::driver::DriverError;
+use std::path::Path;
 
-/// One curve.
-pub struct Series {
-    /// Legend text.
+/// The drawing surface of a figure or of one of its panels.
+pub type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
+
+/// What drawing returns: plotters' errors, boxed.
+pub type Drawn = Result<(), Box<dyn std::error::Error>>;
+
+/// The font family every text of a figure uses (registered once, from the bundled font).
+const FONT: &str = "sans-serif";
+
+/// Colours for successive curves (the "tab10" palette, distinguishable in colour-blind vision).
+pub const PALETTE: [RGBColor; 5] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+];
+
+fn register_font() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        for (style, bytes) in [
+            (FontStyle::Normal, dejavu::sans::regular()),
+            (FontStyle::Bold, dejavu::sans::bold()),
+        ] {
+            if plotters::style::register_font(FONT, style, bytes).is_err() {
+                unreachable!("the bundled DejaVu Sans is a valid TrueType font");
+            }
+        }
+    });
+}
+
+/// Text of `size` pixels in the figures' font.
+pub fn text(size: u32) -> TextStyle<'static> {
+    (FONT, size).into_font().color(&BLACK)
+}
+
+/// Draw a `width`×`height` picture titled `title` (with `draw` filling the area below the
+/// title) and write it to `path` as a PNG, atomically.
+pub fn figure(
+    path: &Path,
+    (width, height): (u32, u32),
+    title: &str,
+    draw: impl FnOnce(&Area) -> Drawn,
+) -> Result<(), DriverError> {
+    register_font();
+    let mut rgb = vec![255u8; 3 * width as usize * height as usize];
+    let fail = |e: &dyn std::fmt::Display| DriverError::Usage(format!("{}: {e}", path.display()));
+    (|| -> Drawn {
+        let root = BitMapBackend::with_buffer(&mut rgb, (width, height)).into_drawing_area();
+        let body = root.titled(title, (FONT, 26).into_font().style(FontStyle::Bold))?;
+        draw(&body)?;
+        root.present()?;
+        Ok(())
+    })()
+    .map_err(|e| fail(&format!("cannot draw the plot: {e}")))?;
+    let mut png = Vec::new();
+    let mut encoder = png::Encoder::new(&mut png, width, height);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder
+        .write_header()
+        .and_then(|mut w| w.write_image_data(&rgb))
+        .map_err(|e| fail(&format!("cannot encode the PNG: {e}")))?;
+    sphdem_io::atomic::write_atomic(path, &png)?;
+    Ok(())
+}
+
+/// A number as an axis label: plain where short ("0.05", "200"), otherwise with a power of ten
+/// in superscript ("2×10⁻⁴", "10⁶").
+pub fn number(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let exponent = v.abs().log10().floor() as i32;
+    let mantissa = v / 10f64.powi(exponent);
+    let mantissa = (mantissa * 1000.0).round() / 1000.0;
+    if (-2..=4).contains(&exponent) {
+        let scale = 10f64.powi(3 - exponent);
+        return format!("{}", (v * scale).round() / scale);
+    }
+    let power = format!("10{}", superscript(exponent));
+    if (mantissa.abs() - 1.0).abs() < 1e-9 {
+        format!("{}{power}", if mantissa < 0.0 { "−" } else { "" })
+    } else {
+        format!("{mantissa}×{power}")
+    }
+}
+
+/// `n` in superscript digits ("⁻³").
+fn superscript(n: i32) -> String {
+    n.to_string()
+        .chars()
+        .map(|c| match c {
+            '-' => '⁻',
+            d => ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'][d as usize - '0' as usize],
+        })
+        .collect()
+}
+
+/// One axis: linear or logarithmic over `[lo, hi]`.
+#[derive(Copy, Clone, Debug)]
+pub enum Axis {
+    /// Linear from the first to the second value.
+    Linear(f64, f64),
+    /// Logarithmic from the first to the second (positive) value.
+    Log(f64, f64),
+}
+
+impl Axis {
+    /// A linear axis holding `values` with 5 % room on each side.
+    pub fn linear_around(values: impl IntoIterator<Item = f64>) -> Axis {
+        let (lo, hi) = extent(values);
+        let room = 0.05 * (hi - lo).max(1e-12 * hi.abs().max(1.0));
+        Axis::Linear(lo - room, hi + room)
+    }
+
+    /// A logarithmic axis holding the positive `values` with a factor 1.5 of room each side.
+    pub fn log_around(values: impl IntoIterator<Item = f64>) -> Axis {
+        let (lo, hi) = extent(values.into_iter().filter(|v| *v > 0.0));
+        Axis::Log(lo / 1.5, hi * 1.5)
+    }
+}
+
+/// Smallest and largest finite value (0, 1 if there is none).
+fn extent(values: impl IntoIterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values
+        .into_iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::MAX, f64::MIN), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    if lo > hi {
+        (0.0, 1.0)
+    } else {
+        (lo, hi)
+    }
+}
+
+/// How a curve is drawn.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Mark {
+    /// A solid line through the points.
+    Line,
+    /// A dashed line through the points (reference solutions).
+    Dashed,
+    /// A dot at each point.
+    Dots,
+    /// A line with a dot at each point.
+    LineDots,
+}
+
+/// One curve of a chart.
+pub struct Curve {
+    /// Legend text (empty: no legend entry).
     pub label: String,
     /// (x, y) points, in order.
     pub points: Vec<(f64, f64)>,
-    /// RGB colour.
-    pub colour: [u8; 3],
-    /// Draw markers at the points instead of only a line.
-    pub markers: bool,
-    /// Join the points with a line.
-    pub line: bool,
-    /// A colour per point (markers only); empty: every point in `colour`.
-    pub point_colours: Vec<[u8; 3]>,
+    /// Colour.
+    pub colour: RGBColor,
+    /// Line, dashes or dots.
+    pub mark: Mark,
+    /// Text beside each point (empty: none).
+    pub notes: Vec<String>,
 }
 
-impl Series {
-    /// A line through `points`.
-    pub fn line(label: &str, points: Vec<(f64, f64)>, colour: [u8; 3]) -> Self {
-        Series {
+impl Curve {
+    /// A curve through `points`, drawn as `mark`.
+    pub fn new(label: &str, points: Vec<(f64, f64)>, colour: RGBColor, mark: Mark) -> Self {
+        Curve {
             label: label.into(),
             points,
             colour,
-            markers: false,
-            line: true,
-            point_colours: Vec::new(),
+            mark,
+            notes: Vec::new(),
         }
     }
 }
 
-/// A blue–green–yellow colour for `t` in [0, 1].
-pub fn colour_map(t: f64) -> [u8; 3] {
-    let stops = [
-        [68.0, 1.0, 84.0],
-        [33.0, 145.0, 140.0],
-        [253.0, 231.0, 37.0],
-    ];
-    let t = t.clamp(0.0, 1.0) * 2.0;
-    let (i, f) = ((t.floor() as usize).min(1), t - t.floor().min(1.0));
-    let c = |k: usize| (stops[i][k] + f * (stops[i + 1][k] - stops[i][k])) as u8;
-    [c(0), c(1), c(2)]
-}
-
-/// A figure with one set of axes.
-pub struct Plot {
-    /// Title above the axes.
-    pub title: String,
-    /// x axis label.
+/// A set of axes with curves and a legend.
+pub struct LineChart {
+    /// x axis title (with units).
     pub x_label: String,
-    /// y axis label.
+    /// y axis title (with units).
     pub y_label: String,
-    /// Logarithmic x axis.
-    pub log_x: bool,
-    /// Logarithmic y axis.
-    pub log_y: bool,
-    /// The curves.
-    pub series: Vec<Series>,
+    /// The x axis.
+    pub x: Axis,
+    /// The y axis.
+    pub y: Axis,
+    /// The curves, drawn in order.
+    pub curves: Vec<Curve>,
+    /// Where the legend goes.
+    pub legend: SeriesLabelPosition,
+    /// About how many numbers the x axis shows.
+    pub x_ticks: usize,
 }
 
-/// Colours for successive series.
-pub const PALETTE: [[u8; 3]; 5] = [
-    [31, 119, 180],
-    [214, 39, 40],
-    [44, 160, 44],
-    [148, 103, 189],
-    [255, 127, 14],
-];
-
-struct Canvas {
-    w: usize,
-    h: usize,
-    px: Vec<u8>,
-}
-
-impl Canvas {
-    fn set(&mut self, x: i64, y: i64, c: [u8; 3]) {
-        if x >= 0 && y >= 0 && (x as usize) < self.w && (y as usize) < self.h {
-            let i = 3 * (y as usize * self.w + x as usize);
-            self.px[i..i + 3].copy_from_slice(&c);
-        }
-    }
-    fn dot(&mut self, x: i64, y: i64, c: [u8; 3], r: i64) {
-        for dy in -r..=r {
-            for dx in -r..=r {
-                self.set(x + dx, y + dy, c);
-            }
-        }
-    }
-    fn line(&mut self, (x0, y0): (f64, f64), (x1, y1): (f64, f64), c: [u8; 3]) {
-        let n = ((x1 - x0).abs().max((y1 - y0).abs()).ceil() as usize).max(1);
-        for i in 0..=n {
-            let t = i as f64 / n as f64;
-            let (x, y) = (x0 + t * (x1 - x0), y0 + t * (y1 - y0));
-            self.dot(x.round() as i64, y.round() as i64, c, 1);
-        }
-    }
-    fn text(&mut self, x: i64, y: i64, s: &str, c: [u8; 3]) {
-        for (k, ch) in s.chars().enumerate() {
-            if let Some(rows) = glyph(ch) {
-                for (r, bits) in rows.iter().enumerate() {
-                    for col in 0..5 {
-                        if bits & (0x10 >> col) != 0 {
-                            let (px, py) = (x + 12 * k as i64 + 2 * col, y + 2 * r as i64);
-                            self.dot(px, py, c, 0);
-                            self.set(px + 1, py, c);
-                            self.set(px, py + 1, c);
-                            self.set(px + 1, py + 1, c);
-                        }
-                    }
-                }
-            }
-        }
-    }
-}
-
-fn text_width(s: &str) -> i64 {
-    12 * s.chars().count() as i64
-}
-
-/// Tick values across [lo, hi]: powers of ten on a log axis, 1-2-5 steps otherwise.
-fn ticks(lo: f64, hi: f64, log: bool) -> Vec<f64> {
-    if log {
-        let (a, b) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
-        return (a..=b)
-            .map(|e| 10f64.powi(e))
-            .filter(|t| *t >= lo * 0.999 && *t <= hi * 1.001)
-            .collect();
-    }
-    let raw = (hi - lo) / 5.0;
-    let mag = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 5.0, 10.0]
-        .iter()
-        .map(|m| m * mag)
-        .find(|s| *s >= raw)
-        .unwrap_or(mag * 10.0);
-    let mut t = (lo / step).ceil() * step;
-    let mut out = Vec::new();
-    while t <= hi + 1e-9 * step {
-        out.push(if t.abs() < 1e-12 * step { 0.0 } else { t });
-        t += step;
-    }
-    out
-}
-
-fn format_tick(t: f64) -> String {
-    if t != 0.0 && (t.abs() >= 1e4 || t.abs() < 1e-2) {
-        format!("{t:.0e}")
-    } else {
-        let s = format!("{t:.3}");
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    }
-}
-
-impl Plot {
-    /// Render to a PNG file of 900×600 pixels.
-    pub fn write(&self, path: &std::path::Path) -> std::io::Result<()> {
-        let (w, h) = (900usize, 600usize);
-        let mut cv = Canvas {
-            w,
-            h,
-            px: vec![255; w * h * 3],
-        };
-        let (left, right, top, bottom) = (110.0, 870.0, 60.0, 520.0);
-        let pts = self.series.iter().flat_map(|s| s.points.iter().copied());
-        let tf = |v: f64, log: bool| if log { v.max(1e-300).log10() } else { v };
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-        for (x, y) in pts {
-            if (self.log_x && x <= 0.0)
-                || (self.log_y && y <= 0.0)
-                || !x.is_finite()
-                || !y.is_finite()
-            {
-                continue;
-            }
-            x0 = x0.min(x);
-            x1 = x1.max(x);
-            y0 = y0.min(y);
-            y1 = y1.max(y);
-        }
-        if x0 > x1 {
-            (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
-        }
-        let pad = |lo: f64, hi: f64, log: bool| {
+impl LineChart {
+    /// Axes fitted to every point of `curves` (linear, or logarithmic where asked), legend at
+    /// the upper right.
+    pub fn fitted(x_label: &str, y_label: &str, log: (bool, bool), curves: Vec<Curve>) -> Self {
+        let xs = curves.iter().flat_map(|c| c.points.iter().map(|p| p.0));
+        let ys = curves.iter().flat_map(|c| c.points.iter().map(|p| p.1));
+        let axis = |log: bool, v: Vec<f64>| {
             if log {
-                (lo / 1.5, hi * 1.5)
+                Axis::log_around(v)
             } else {
-                let d = (hi - lo).abs().max(1e-12 * hi.abs().max(1.0));
-                (lo - 0.05 * d, hi + 0.05 * d)
+                Axis::linear_around(v)
             }
         };
-        let (x0, x1) = pad(x0, x1, self.log_x);
-        let (y0, y1) = pad(y0, y1, self.log_y);
-        let sx = |x: f64| {
-            left + (tf(x, self.log_x) - tf(x0, self.log_x))
-                / (tf(x1, self.log_x) - tf(x0, self.log_x))
-                * (right - left)
-        };
-        let sy = |y: f64| {
-            bottom
-                - (tf(y, self.log_y) - tf(y0, self.log_y))
-                    / (tf(y1, self.log_y) - tf(y0, self.log_y))
-                    * (bottom - top)
-        };
-        let black = [0, 0, 0];
-        let grey = [220, 220, 220];
-        for t in ticks(x0, x1, self.log_x) {
-            let x = sx(t);
-            cv.line((x, top), (x, bottom), grey);
-            let s = format_tick(t);
-            cv.text(x as i64 - text_width(&s) / 2, bottom as i64 + 10, &s, black);
+        LineChart {
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            x: axis(log.0, xs.collect()),
+            y: axis(log.1, ys.collect()),
+            curves,
+            legend: SeriesLabelPosition::UpperRight,
+            x_ticks: 10,
         }
-        for t in ticks(y0, y1, self.log_y) {
-            let y = sy(t);
-            cv.line((left, y), (right, y), grey);
-            let s = format_tick(t);
-            cv.text(left as i64 - 8 - text_width(&s), y as i64 - 7, &s, black);
+    }
+
+    /// Draw the chart filling `area`.
+    pub fn draw(&self, area: &Area) -> Drawn {
+        use Axis::{Linear, Log};
+        match (self.x, self.y) {
+            (Linear(a, b), Linear(c, d)) => self.draw_in(area, a..b, c..d),
+            (Linear(a, b), Log(c, d)) => self.draw_in(area, a..b, (c..d).log_scale()),
+            (Log(a, b), Linear(c, d)) => self.draw_in(area, (a..b).log_scale(), c..d),
+            (Log(a, b), Log(c, d)) => self.draw_in(area, (a..b).log_scale(), (c..d).log_scale()),
         }
-        cv.line((left, top), (left, bottom), black);
-        cv.line((left, bottom), (right, bottom), black);
-        cv.text(
-            (w as i64 - text_width(&self.title)) / 2,
-            20,
-            &self.title,
-            black,
-        );
-        cv.text(
-            (w as i64 - text_width(&self.x_label)) / 2,
-            bottom as i64 + 40,
-            &self.x_label,
-            black,
-        );
-        cv.text(10, top as i64 - 24, &self.y_label, black);
-        for (k, s) in self.series.iter().enumerate() {
-            let mut prev: Option<(f64, f64)> = None;
-            for (i, &(x, y)) in s.points.iter().enumerate() {
-                if !(x.is_finite() && y.is_finite())
-                    || (self.log_x && x <= 0.0)
-                    || (self.log_y && y <= 0.0)
-                {
-                    prev = None;
-                    continue;
+    }
+
+    fn draw_in<X, Y>(&self, area: &Area, x: X, y: Y) -> Drawn
+    where
+        X: AsRangedCoord<Value = f64>,
+        Y: AsRangedCoord<Value = f64>,
+        X::CoordDescType: ValueFormatter<f64>,
+        Y::CoordDescType: ValueFormatter<f64>,
+    {
+        let mut chart = ChartBuilder::on(area)
+            .margin(16)
+            .x_label_area_size(56)
+            .y_label_area_size(84)
+            .build_cartesian_2d(x, y)?;
+        chart
+            .configure_mesh()
+            .x_desc(self.x_label.as_str())
+            .y_desc(self.y_label.as_str())
+            .x_labels(self.x_ticks)
+            .x_label_formatter(&|v| number(*v))
+            .y_label_formatter(&|v| number(*v))
+            .label_style(text(16))
+            .axis_desc_style(text(19))
+            .light_line_style(WHITE)
+            .bold_line_style(RGBColor(215, 215, 215))
+            .draw()?;
+        for c in &self.curves {
+            let colour = c.colour;
+            let points = c
+                .points
+                .iter()
+                .copied()
+                .filter(|(x, y)| x.is_finite() && y.is_finite());
+            let line = colour.stroke_width(2);
+            let drawn = match c.mark {
+                Mark::Line | Mark::LineDots => {
+                    chart.draw_series(LineSeries::new(points.clone(), line))?
                 }
-                let p = (sx(x), sy(y));
-                if let (true, Some(q)) = (s.line, prev) {
-                    cv.line(q, p, s.colour);
+                Mark::Dashed => {
+                    chart.draw_series(DashedLineSeries::new(points.clone(), 8, 5, line))?
                 }
-                if s.markers {
-                    let c = s.point_colours.get(i).copied().unwrap_or(s.colour);
-                    cv.dot(p.0 as i64, p.1 as i64, c, if s.line { 4 } else { 1 });
+                Mark::Dots => {
+                    chart.draw_series(points.clone().map(|p| Circle::new(p, 4, colour.filled())))?
                 }
-                prev = Some(p);
+            };
+            if !c.label.is_empty() {
+                // a line, a dot or both, as the curve is drawn
+                let line = if c.mark == Mark::Dots { 0.0 } else { 1.0 };
+                let dot = if matches!(c.mark, Mark::Dots | Mark::LineDots) {
+                    1.0
+                } else {
+                    0.0
+                };
+                let gap = if c.mark == Mark::Dashed { 16 } else { 10 };
+                drawn.label(c.label.as_str()).legend(move |(x, y)| {
+                    let stroke = colour.mix(line).stroke_width(3);
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (10, 0)], stroke)
+                        + PathElement::new(vec![(gap, 0), (26, 0)], stroke)
+                        + Circle::new((13, 0), 4, colour.mix(dot).filled())
+                });
             }
-            let ly = top as i64 + 12 + 22 * k as i64;
-            cv.line(
-                (right - 330.0, ly as f64 + 6.0),
-                (right - 300.0, ly as f64 + 6.0),
-                s.colour,
+            if c.mark == Mark::LineDots {
+                chart.draw_series(points.clone().map(|p| Circle::new(p, 4, colour.filled())))?;
+            }
+            chart.draw_series(points.zip(&c.notes).map(|(p, note)| {
+                EmptyElement::at(p) + Text::new(note.clone(), (8, -20), text(15))
+            }))?;
+        }
+        chart
+            .configure_series_labels()
+            .position(self.legend.clone())
+            .label_font(text(16))
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(160, 160, 160))
+            .draw()?;
+        Ok(())
+    }
+}
+
+/// Particles in a rectangle of the plane, each a disc as wide as the particle spacing, coloured
+/// by a quantity, with a colour bar; the axes have equal scales.
+pub struct Field {
+    /// (x, y) of each particle.
+    pub points: Vec<(f64, f64)>,
+    /// The quantity at each particle.
+    pub values: Vec<f64>,
+    /// The quantity's name, with units (the colour bar's title).
+    pub quantity: String,
+    /// Particle spacing (sets the size of the discs).
+    pub spacing: f64,
+    /// Lower and upper corners of the rectangle.
+    pub bounds: ((f64, f64), (f64, f64)),
+    /// Axis titles.
+    pub x_label: String,
+    /// y axis title.
+    pub y_label: String,
+}
+
+impl Field {
+    /// Draw the particles and, to their right, the colour bar, filling `area`.
+    pub fn draw(&self, area: &Area) -> Drawn {
+        let (w, h) = area.dim_in_pixel();
+        let (plot, bar) = area.split_horizontally(w.saturating_sub(150));
+        let (lo, hi) = extent(self.values.iter().copied());
+        let hi = if hi > lo { hi } else { lo + 1.0 };
+        // equal scales: the rectangle, widened or heightened to the shape of the plotting area
+        let (margin, x_area, y_area) = (16u32, 56u32, 70u32);
+        let pw = (w.saturating_sub(150) - 2 * margin - y_area) as f64;
+        let ph = (h - 2 * margin - x_area) as f64;
+        let ((x0, y0), (x1, y1)) = self.bounds;
+        let scale = ((x1 - x0) / pw).max((y1 - y0) / ph);
+        let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+        let (hx, hy) = (scale * pw / 2.0, scale * ph / 2.0);
+        let mut chart = ChartBuilder::on(&plot)
+            .margin(margin)
+            .x_label_area_size(x_area)
+            .y_label_area_size(y_area)
+            .build_cartesian_2d(cx - hx..cx + hx, cy - hy..cy + hy)?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc(self.x_label.as_str())
+            .y_desc(self.y_label.as_str())
+            .x_label_formatter(&|v| number(*v))
+            .y_label_formatter(&|v| number(*v))
+            .label_style(text(16))
+            .axis_desc_style(text(19))
+            .draw()?;
+        let radius = ((0.5 * self.spacing / scale).round() as i32).max(1);
+        chart.draw_series(self.points.iter().zip(&self.values).map(|(&p, &v)| {
+            Circle::new(
+                p,
+                radius,
+                ViridisRGB::get_color_normalized(v, lo, hi).filled(),
+            )
+        }))?;
+        // the bar below its title, its foot level with the plot's
+        bar.draw(&Text::new(
+            self.quantity.as_str(),
+            (10, margin as i32),
+            text(19),
+        ))?;
+        let mut bar_chart = ChartBuilder::on(&bar)
+            .margin_top(margin + 36)
+            .margin_bottom(margin + x_area)
+            .margin_left(10)
+            .set_label_area_size(LabelAreaPosition::Right, 90)
+            .build_cartesian_2d(0.0..1.0, lo..hi)?;
+        bar_chart
+            .configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .y_label_formatter(&|v| number(*v))
+            .label_style(text(16))
+            .axis_desc_style(text(19))
+            .draw()?;
+        let n = 256;
+        bar_chart.draw_series((0..n).map(|i| {
+            let (a, b) = (
+                lo + (hi - lo) * i as f64 / n as f64,
+                lo + (hi - lo) * (i + 1) as f64 / n as f64,
             );
-            cv.text(right as i64 - 290, ly, &s.label, black);
+            let c = ViridisRGB::get_color_normalized(0.5 * (a + b), lo, hi);
+            Rectangle::new([(0.0, a), (1.0, b)], c.filled())
+        }))?;
+        Ok(())
+    }
+}
+
+/// One category of a [`Grid`]: its name and colour.
+pub struct Category {
+    /// Legend text.
+    pub name: &'static str,
+    /// Fill colour of its cells.
+    pub colour: RGBColor,
+}
+
+/// A grid of cells over two lists of parameter values, each cell coloured by its category and
+/// labelled with a short text; the legend below names the categories.
+pub struct Grid {
+    /// x axis title and the values along x.
+    pub x_label: String,
+    /// The values along x, as printed.
+    pub x_values: Vec<String>,
+    /// y axis title.
+    pub y_label: String,
+    /// The values along y, as printed.
+    pub y_values: Vec<String>,
+    /// The categories.
+    pub categories: Vec<Category>,
+    /// Each cell: (x index, y index, category index, text in the cell).
+    pub cells: Vec<(usize, usize, usize, String)>,
+}
+
+impl Grid {
+    /// Draw the grid and its legend, filling `area`.
+    pub fn draw(&self, area: &Area) -> Drawn {
+        let (_, h) = area.dim_in_pixel();
+        let (plot, legend) = area.split_vertically(h.saturating_sub(44));
+        let (nx, ny) = (self.x_values.len() as u32, self.y_values.len() as u32);
+        let mut chart = ChartBuilder::on(&plot)
+            .margin(16)
+            .x_label_area_size(56)
+            .y_label_area_size(84)
+            .build_cartesian_2d((0..nx).into_segmented(), (0..ny).into_segmented())?;
+        let name = |values: &[String], v: &SegmentValue<u32>| match v {
+            SegmentValue::CenterOf(i) => values.get(*i as usize).cloned().unwrap_or_default(),
+            _ => String::new(),
+        };
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc(self.x_label.as_str())
+            .y_desc(self.y_label.as_str())
+            .x_labels(nx as usize + 1)
+            .y_labels(ny as usize + 1)
+            .x_label_formatter(&|v| name(&self.x_values, v))
+            .y_label_formatter(&|v| name(&self.y_values, v))
+            .label_style(text(16))
+            .axis_desc_style(text(19))
+            .draw()?;
+        let corner =
+            |i: usize, j: usize| (SegmentValue::Exact(i as u32), SegmentValue::Exact(j as u32));
+        chart.draw_series(self.cells.iter().map(|(i, j, k, _)| {
+            let colour = self.categories[*k].colour;
+            Rectangle::new([corner(*i, *j), corner(i + 1, j + 1)], colour.filled())
+        }))?;
+        chart.draw_series(self.cells.iter().map(|(i, j, _, _)| {
+            Rectangle::new(
+                [corner(*i, *j), corner(i + 1, j + 1)],
+                WHITE.stroke_width(2),
+            )
+        }))?;
+        chart.draw_series(self.cells.iter().map(|(i, j, _, note)| {
+            let centre = (
+                SegmentValue::CenterOf(*i as u32),
+                SegmentValue::CenterOf(*j as u32),
+            );
+            Text::new(
+                note.clone(),
+                centre,
+                text(15).pos(plotters::style::text_anchor::Pos::new(
+                    plotters::style::text_anchor::HPos::Center,
+                    plotters::style::text_anchor::VPos::Center,
+                )),
+            )
+        }))?;
+        let mut x = 110;
+        for c in &self.categories {
+            legend.draw(&Rectangle::new([(x, 8), (x + 22, 30)], c.colour.filled()))?;
+            legend.draw(&Text::new(c.name, (x + 30, 9), text(17)))?;
+            x += 40 + 10 * c.name.chars().count() as i32;
         }
-        std::fs::write(path, crate::png::encode(w, h, &cv.px))
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+pub mod tests {
+    use super::*;
+
+    /// Width, height and number of distinct colours of the PNG at `path`, decoded.
+    pub fn decode(path: &Path) -> (u32, u32, usize) {
+        let decoder =
+            png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+        let mut reader = decoder.read_info().unwrap();
+        let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        let colours: std::collections::HashSet<_> = buf[..info.buffer_size()]
+            .chunks(3)
+            .map(|c| (c[0], c[1], c[2]))
+            .collect();
+        (info.width, info.height, colours.len())
+    }
+
+    /// A fresh directory for the test `name`.
+    pub fn scratch(name: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("sphdem-plot-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    #[test]
+    fn numbers_print_plainly_or_with_superscript_powers() {
+        assert_eq!(number(0.05), "0.05");
+        assert_eq!(number(200.0), "200");
+        assert_eq!(number(0.30000000000000004), "0.3");
+        assert_eq!(number(1e-4), "10⁻⁴");
+        assert_eq!(number(2e-4), "2×10⁻⁴");
+        assert_eq!(number(1e6), "10⁶");
+        assert_eq!(number(0.0), "0");
+    }
+
+    #[test]
+    fn a_line_chart_on_log_axes_is_a_png_of_the_asked_size() {
+        let dir = scratch("chart");
+        let path = dir.join("chart.png");
+        let chart = LineChart::fitted(
+            "run time (s)",
+            "error of max|v| (%)",
+            (true, true),
+            vec![Curve::new(
+                "sphdem",
+                vec![(0.4, 3.3), (2.2, 2.1), (15.0, 0.66)],
+                PALETTE[0],
+                Mark::LineDots,
+            )],
+        );
+        figure(&path, (800, 500), "Taylor–Green, Re = 100", |a| {
+            chart.draw(a)
+        })
+        .unwrap();
+        let (w, h, colours) = decode(&path);
+        assert_eq!((w, h), (800, 500));
+        // white, black text, grey grid, the curve's colour and antialiasing shades
+        assert!(colours > 20, "{colours} colours: nothing drawn?");
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+
+    #[test]
+    fn an_unwritable_path_is_a_clear_error() {
+        let path = Path::new("/nonexistent-dir/plot.png");
+        let chart = LineChart::fitted("x", "y", (false, false), Vec::new());
+        let err = figure(path, (300, 200), "t", |a| chart.draw(a))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.starts_with("/nonexistent-dir/plot.png: cannot write"),
+            "{err}"
+        );
     }
 }

@@ -136,9 +136,15 @@ pub fn scale(
         }
     }
     let mut t1 = None;
+    let mut points = Vec::new();
     for (m, &p) in best.iter().flatten().zip(ranks) {
         let base = *t1.get_or_insert(m.per_step * p as f64);
         let efficiency = base / (p as f64 * m.per_step);
+        points.push(crate::figures::ScalePoint {
+            ranks: p,
+            speed_up: base / m.per_step,
+            efficiency,
+        });
         println!(
             "{p:>5} {:>6} {:>12.4e} {:>9.1}% {:>10.1}% {:>9.1}%",
             m.steps,
@@ -159,6 +165,12 @@ pub fn scale(
             .map_err(|e| io_err(&csv_path, e))?;
     }
     csv.flush().map_err(|e| io_err(&csv_path, e))?;
-    println!("csv: {}", csv_path.display());
+    let png = dir.join("scale_taylor_green.png");
+    let title = format!(
+        "Taylor–Green vortex, nx = {nx} ({} particles): strong scaling, fastest of {repeat} runs",
+        nx * nx
+    );
+    crate::figures::scale(&png, &title, &points)?;
+    println!("csv: {}\nplot: {}", csv_path.display(), png.display());
     Ok(())
 }

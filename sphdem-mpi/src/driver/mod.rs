@@ -12,7 +12,7 @@ pub use dem::{dem_simulation, run_dem, write_dem_initial, DemReport};
 pub use error::{exit_on_error, DriverError};
 use processes::{refuse_multiple_ranks, Processes};
 pub use progress::Progress;
-pub use run::{run, RunArgs, RunReport};
+pub use run::{restart_path, run, RunArgs, RunReport};
 pub use setup::{write_initial, SetupArgs};
 pub use threads::join_thread_pool;
 

@@ -61,7 +61,10 @@ impl Progress {
         let frac = ((t - self.t0) / (self.t_end - self.t0)).clamp(0.0, 1.0);
         let elapsed = bar.elapsed().as_secs_f64();
         let rate = (step - self.step0) as f64 / elapsed.max(1e-9);
-        let msg = format!("t = {t:.4} / {:.4}  step {step}  {rate:.0} steps/s", self.t_end);
+        let msg = format!(
+            "t = {t:.4} / {:.4}  step {step}  {rate:.0} steps/s",
+            self.t_end
+        );
         bar.set_position((frac * LENGTH as f64) as u64);
         if !bar.is_hidden() {
             bar.set_message(msg);

@@ -92,30 +92,33 @@ fn available_restarts(input: &str) -> Vec<u64> {
     steps
 }
 
-pub(super) fn check_names(args: &RunArgs) -> Result<PathBuf, DriverError> {
-    let input = naming::restart_vtu(&args.input, args.step, 0);
-    if !input.exists() {
-        let have = available_restarts(&args.input);
-        let hint = if have.is_empty() {
-            format!(
-                "no restart files of {:?} exist; run ./setup {} first",
-                args.input, args.input
-            )
-        } else {
-            format!(
-                "restarts exist for steps {}",
-                have.iter()
-                    .map(u64::to_string)
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )
-        };
-        return Err(DriverError::Usage(format!(
-            "{} not found: no restart at step {} ({hint})",
-            input.display(),
-            args.step
-        )));
+/// The first rank file of the restart of output `step` of run `input`, or an error naming it and
+/// the steps that do have restarts.
+pub fn restart_path(input: &str, step: u64) -> Result<PathBuf, DriverError> {
+    let path = naming::restart_vtu(input, step, 0);
+    if path.exists() {
+        return Ok(path);
     }
+    let have = available_restarts(input);
+    let hint = if have.is_empty() {
+        format!("no restart files of {input:?} exist; run ./setup {input} first")
+    } else {
+        format!(
+            "restarts exist for steps {}",
+            have.iter()
+                .map(u64::to_string)
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    };
+    Err(DriverError::Usage(format!(
+        "{} not found: no restart at step {step} ({hint})",
+        path.display()
+    )))
+}
+
+pub(super) fn check_names(args: &RunArgs) -> Result<PathBuf, DriverError> {
+    let input = restart_path(&args.input, args.step)?;
     if args.output == args.input || args.output == format!("{}Restart", args.input) {
         return Err(DriverError::Usage(format!(
             "OUT {:?} would overwrite the input files of {:?}; choose another OUT",
