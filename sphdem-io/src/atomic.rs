@@ -70,7 +70,10 @@ mod tests {
         write_atomic(&path, b"new, longer content").unwrap();
         assert_eq!(fs::read(&path).unwrap(), b"new, longer content");
         assert!(!temporary(&path).exists(), "the .tmp file was left behind");
-        let names: Vec<_> = fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+        let names: Vec<_> = fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
         assert_eq!(names, ["runRestart00010_00.vtu"]);
         fs::remove_dir_all(dir).unwrap();
     }

@@ -294,10 +294,7 @@ impl Vtu {
                     let mut attrs = HashMap::new();
                     for a in el.attributes() {
                         let a = a.map_err(|_| corrupt("bad attribute"))?;
-                        attrs.insert(
-                            a.key.as_ref().to_owned(),
-                            a.value.into_owned(),
-                        );
+                        attrs.insert(a.key.as_ref().to_owned(), a.value.into_owned());
                     }
                     let get = |k: &str| attrs.get(k).cloned().unwrap_or_default();
                     let offset: usize = get("offset").parse().map_err(|_| corrupt("bad offset"))?;

@@ -18,18 +18,21 @@ use taylor_green::{decay, Case};
 /// The PySPH release compared with.
 const PYSPH: &str = "pysph==1.0b2";
 
-/// Python that reads PySPH's results: the output times and max|v| its post-processing saved, the
-/// solver's iterations (the number in the last output file's name) and its run time.
-const READ_RESULTS: &str = r#"
-import glob, json, os, sys
+/// Python that runs PySPH's Taylor–Green example with the arguments it is given, then prints
+/// the solver's run time (PySPH's own timing of the time loop, output writing included) and
+/// iterations, and the time and max|v| of every output (as the example's post-processing
+/// computes them, without its matplotlib plots), each line marked as ours.
+const RUN_PYSPH: &str = r#"
+import json, sys
 import numpy as np
-d = sys.argv[1]
-r = np.load(os.path.join(d, "results.npz"))
-info = json.load(open(os.path.join(d, "taylor_green.info")))
-steps = max(int(f.rsplit("_", 1)[1].split(".")[0]) for f in glob.glob(os.path.join(d, "taylor_green_*.*")) if f.rsplit("_", 1)[1].split(".")[0].isdigit())
-print(info["cpu_time"], steps)
-for t, v in zip(r["t"], r["decay"]):
-    print(t, v)
+from pysph.examples.taylor_green import TaylorGreen
+from pysph.solver.utils import iter_output
+app = TaylorGreen(fname="taylor_green")
+app.run(sys.argv[1:])
+info = json.load(open(app.info_filename))
+print("sphdem-compare", info["cpu_time"], app.solver.count)
+for sd, fluid in iter_output(app.output_files, "fluid"):
+    print("sphdem-compare", sd["t"], np.sqrt(fluid.u ** 2 + fluid.v ** 2).max())
 "#;
 
 /// One code's run: particle-steps per second and the errors of max|v|.
@@ -117,39 +120,31 @@ fn install() -> Result<PathBuf, DriverError> {
 fn pysph(python: &Path, nx: usize, re: f64, tf: f64, out: &Path) -> Result<Outcome, DriverError> {
     eprintln!("compare: PySPH taylor_green --scheme edac --nx {nx} --re {re} --tf {tf} (one core)");
     let _ = std::fs::remove_dir_all(out);
-    run(
-        Command::new(python)
-            .args(["-m", "pysph.examples.taylor_green", "--scheme", "edac"])
-            .args([
-                "--nx",
-                &nx.to_string(),
-                "--re",
-                &re.to_string(),
-                "--tf",
-                &tf.to_string(),
-            ])
-            // about 20 outputs: EDAC's dt here is 0.25 h / (c + U) with h = Δx, c = 10 U
-            .args([
-                "--pfreq",
-                &(((tf / (0.25 / nx as f64 / 11.0)) / 20.0).ceil() as u64).to_string(),
-            ])
-            .arg("-d")
-            .arg(out)
-            .env("OMP_NUM_THREADS", "1"),
-        "PySPH's taylor_green example",
-        "see its messages above",
-    )?;
+    // about 20 outputs: EDAC's dt here is 0.25 h / (c + U) with h = Δx, c = 10 U
+    let pfreq = (tf / (0.25 / nx as f64 / 11.0) / 20.0).ceil() as u64;
     let text = Command::new(python)
-        .args(["-c", READ_RESULTS])
+        .args(["-c", RUN_PYSPH, "--scheme", "edac", "--quiet"])
+        .args([
+            "--nx",
+            &nx.to_string(),
+            "--re",
+            &re.to_string(),
+            "--tf",
+            &tf.to_string(),
+        ])
+        .args(["--pfreq", &pfreq.to_string()])
+        .arg("-d")
         .arg(out)
+        .env("OMP_NUM_THREADS", "1")
+        .stderr(std::process::Stdio::inherit())
         .output()
-        .map_err(|e| io_err(out, format!("cannot read PySPH's results: {e}")))?;
+        .map_err(|e| io_err(python, format!("cannot run PySPH: {e}")))?;
     if !text.status.success() {
         return Err(io_err(
             out,
             format!(
-                "cannot read PySPH's results: {}",
-                String::from_utf8_lossy(&text.stderr).trim()
+                "PySPH's taylor_green failed ({}); see its messages above",
+                text.status
             ),
         ));
     }
@@ -157,10 +152,12 @@ fn pysph(python: &Path, nx: usize, re: f64, tf: f64, out: &Path) -> Result<Outco
     let bad = || {
         io_err(
             out,
-            "PySPH's results are not as expected (results.npz, taylor_green.info)",
+            format!("PySPH printed what this tool cannot read: {text:?}"),
         )
     };
-    let mut lines = text.lines();
+    let mut lines = text
+        .lines()
+        .filter_map(|l| l.strip_prefix("sphdem-compare "));
     let head: Vec<f64> = lines
         .next()
         .ok_or_else(bad)?

@@ -30,18 +30,26 @@ fn kind_name(iam: i64) -> String {
 /// Field data that are globals, not parameters.
 const GLOBALS: [&str; 6] = ["TIME", "STEP", "DT", "OUTPUT", "CUSTOM", "PIECES"];
 
-/// Numbers as short as they can be printed exactly enough to read.
+/// A number as short as reads well: exact where that is short ("0.5", "1000"), else to six
+/// decimals ("14285.714286") or six significant digits ("1.234568e-7").
+fn number(x: f64) -> String {
+    let exact = format!("{x}");
+    if exact.len() <= 10 {
+        exact
+    } else if x.abs() >= 1e-3 {
+        let fixed = format!("{x:.6}");
+        fixed
+            .trim_end_matches('0')
+            .trim_end_matches('.')
+            .to_string()
+    } else {
+        format!("{x:.6e}")
+    }
+}
+
+/// Numbers separated by spaces.
 fn numbers(v: &[f64]) -> String {
-    v.iter()
-        .map(|x| {
-            if *x == x.round() && x.abs() < 1e15 {
-                format!("{x}")
-            } else {
-                format!("{x:.6e}")
-            }
-        })
-        .collect::<Vec<_>>()
-        .join(" ")
+    v.iter().map(|x| number(*x)).collect::<Vec<_>>().join(" ")
 }
 
 /// The report of `sphdem inspect NAME STEP`.
@@ -84,10 +92,10 @@ pub fn inspect(name: &str, step: u64) -> Result<String, DriverError> {
     let _ = writeln!(s, "{} (output {step} of run {name:?})", first.display());
     let _ = writeln!(
         s,
-        "  time {}   step {}   dt {:.6e}   output {}",
-        one("TIME")?,
+        "  time {}   step {}   dt {}   output {}",
+        number(one("TIME")?),
         one("STEP")?,
-        one("DT")?,
+        number(one("DT")?),
         one("OUTPUT")?
     );
     let by_kind: Vec<String> = kinds
@@ -95,16 +103,16 @@ pub fn inspect(name: &str, step: u64) -> Result<String, DriverError> {
         .map(|(k, n)| format!("{n} {}", kind_name(*k)))
         .collect();
     let _ = writeln!(s, "  particles {total}: {}", by_kind.join(", "));
-    let _ = writeln!(
-        s,
-        "  pieces {pieces} (rank files _00.._{:02}), particles per piece: {}",
-        pieces.saturating_sub(1),
-        per_piece
-            .iter()
-            .map(|n| n.to_string())
-            .collect::<Vec<_>>()
-            .join(", ")
-    );
+    let counts: Vec<String> = per_piece.iter().map(|n| n.to_string()).collect();
+    let _ = match pieces {
+        1 => writeln!(s, "  pieces 1 (one rank file, _00)"),
+        _ => writeln!(
+            s,
+            "  pieces {pieces} (rank files _00 to _{:02}), particles in each: {}",
+            pieces - 1,
+            counts.join(", ")
+        ),
+    };
     let fields: Vec<&str> = vtu.point_data.iter().map(|a| a.name.as_str()).collect();
     let _ = writeln!(s, "  per particle: position, {}", fields.join(", "));
     let _ = writeln!(s, "  parameters (customConstants.rs names):");
@@ -123,8 +131,24 @@ pub fn inspect(name: &str, step: u64) -> Result<String, DriverError> {
             pair.get(1).map_or("", |p| p.as_str())
         );
     }
-    if let Some(custom) = field("CUSTOM") {
+    if let Some(custom) = field("CUSTOM").filter(|c| c.iter().any(|x| *x != 0.0)) {
         let _ = writeln!(s, "  custom globals: {}", numbers(&custom));
     }
     Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_read_well() {
+        assert_eq!(number(0.5), "0.5");
+        assert_eq!(number(1000.0), "1000");
+        assert_eq!(number(1e4 / 0.7), "14285.714286");
+        assert_eq!(number(2.0013750000000528), "2.001375");
+        assert_eq!(number(1.2345678e-7), "1.234568e-7");
+        assert_eq!(kind_name(11), "DEM grains");
+        assert_eq!(kind_name(99), "kind 99");
+    }
 }
