@@ -527,7 +527,7 @@ fn stress(
     csv.flush().map_err(|e| io_err(&csv_path, e))?;
     let png = dir.join("stress_taylor_green.png");
     let title = format!(
-        "Taylor–Green vortex, nx = {nx}, t = {maxtime}: stability map (cell: error of max|v|)"
+        "Taylor–Green vortex, nx = {nx}, t = {maxtime}: stability map (in each cell the error of max|v|)"
     );
     figures::stress(&png, &title, cfls, noises, cells)?;
     println!("csv: {}\nplot: {}", csv_path.display(), png.display());

@@ -1,20 +1,25 @@
-//! PNG figures through `plotters`: its bitmap backend draws into memory, the `png` crate encodes
-//! the picture and `sphdem_io::atomic` writes it. Text is set in DejaVu Sans, bundled by the
-//! `dejavu` crate (free licence) and rasterised by `ab_glyph`, so no system font is needed.
+//! PNG figures through `plotters`: its charts draw into [`Canvas`], an RGB picture in memory,
+//! the `png` crate encodes it and `sphdem_io::atomic` writes it. Text is set in DejaVu Sans,
+//! bundled by the `dejavu` crate (free licence) and rasterised by `ab_glyph`, so no system font
+//! is needed. (The canvas sets each glyph itself: plotters 0.3.7's own `ab_glyph` drawing drops
+//! the glyphs' side bearings, which opens gaps after a "1".)
 //!
 //! [`LineChart`] draws curves and markers on linear or logarithmic axes; [`figure`] lays out a
 //! titled picture of one or more panels; [`Field`] and [`Grid`] draw particles coloured by a
 //! quantity (with a colour bar) and a coloured grid of outcomes.
 
+use ab_glyph::{point, Font, FontRef, PxScale, ScaleFont};
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::colors::colormaps::ViridisRGB;
+use plotters_backend::text_anchor::{HPos, VPos};
+use plotters_backend::{BackendColor, BackendCoord, BackendTextStyle, DrawingErrorKind};
 use sphdem_mpi::driver::DriverError;
 use std::path::Path;
 
 /// The drawing surface of a figure or of one of its panels.
-pub type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
+pub type Area<'a> = DrawingArea<Canvas<'a>, Shift>;
 
 /// What drawing returns: plotters' errors, boxed.
 pub type Drawn = Result<(), Box<dyn std::error::Error>>;
@@ -31,18 +36,127 @@ pub const PALETTE: [RGBColor; 5] = [
     RGBColor(255, 127, 14),
 ];
 
+/// Register the bundled face with plotters, which measures text with it.
 fn register_font() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
-        for (style, bytes) in [
-            (FontStyle::Normal, dejavu::sans::regular()),
-            (FontStyle::Bold, dejavu::sans::bold()),
-        ] {
-            if plotters::style::register_font(FONT, style, bytes).is_err() {
-                unreachable!("the bundled DejaVu Sans is a valid TrueType font");
-            }
+        let bytes = dejavu::sans::regular();
+        if plotters::style::register_font(FONT, FontStyle::Normal, bytes).is_err() {
+            unreachable!("the bundled DejaVu Sans is a valid TrueType font");
         }
     });
+}
+
+/// An RGB picture in memory that plotters draws on: pixels blended by their alpha, text set
+/// glyph by glyph with ab_glyph, in the regular face (titles too).
+pub struct Canvas<'a> {
+    rgb: &'a mut [u8],
+    size: (u32, u32),
+    font: FontRef<'static>,
+}
+
+impl<'a> Canvas<'a> {
+    fn new(rgb: &'a mut [u8], size: (u32, u32)) -> Self {
+        let font = FontRef::try_from_slice(dejavu::sans::regular())
+            .expect("the bundled DejaVu Sans is a valid font");
+        Canvas { rgb, size, font }
+    }
+
+    /// Blend `colour` at coverage `cover` into pixel (x, y), if it lies on the canvas.
+    fn blend(&mut self, (x, y): BackendCoord, colour: BackendColor, cover: f64) {
+        let (w, h) = self.size;
+        if x < 0 || y < 0 || x >= w as i32 || y >= h as i32 {
+            return;
+        }
+        let a = (colour.alpha * cover).clamp(0.0, 1.0);
+        let i = 3 * (y as usize * w as usize + x as usize);
+        let (r, g, b) = colour.rgb;
+        for (old, new) in self.rgb[i..i + 3].iter_mut().zip([r, g, b]) {
+            *old = (f64::from(*old) * (1.0 - a) + f64::from(new) * a).round() as u8;
+        }
+    }
+}
+
+impl DrawingBackend for Canvas<'_> {
+    type ErrorType = std::convert::Infallible;
+
+    fn get_size(&self) -> (u32, u32) {
+        self.size
+    }
+
+    fn ensure_prepared(&mut self) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        Ok(())
+    }
+
+    fn present(&mut self) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        Ok(())
+    }
+
+    fn draw_pixel(
+        &mut self,
+        point: BackendCoord,
+        colour: BackendColor,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.blend(point, colour, 1.0);
+        Ok(())
+    }
+
+    /// The text in the box plotters measured for it (anchored as asked, rotated as asked), each
+    /// glyph at its own bearing, kerned, the baseline at 0.72 of the size below the box's top.
+    fn draw_text<S: BackendTextStyle>(
+        &mut self,
+        text: &str,
+        style: &S,
+        pos: BackendCoord,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        let colour = style.color();
+        let ((x0, y0), (x1, y1)) = style
+            .layout_box(text)
+            .map_err(|e| DrawingErrorKind::FontError(Box::new(e)))?;
+        let (width, height) = (x1 - x0, y1 - y0);
+        let anchor = style.anchor();
+        let dx = match anchor.h_pos {
+            HPos::Left => 0,
+            HPos::Right => -width,
+            HPos::Center => -width / 2,
+        };
+        let dy = match anchor.v_pos {
+            VPos::Top => 0,
+            VPos::Center => -height / 2,
+            VPos::Bottom => -height,
+        };
+        let font = self.font.clone();
+        let scale = PxScale::from(style.size() as f32);
+        let scaled = font.as_scaled(scale);
+        let transform = style.transform();
+        let baseline = 0.72 * style.size() as f32;
+        let (mut caret, mut previous) = (0.0f32, None);
+        for c in text.chars() {
+            let id = scaled.glyph_id(c);
+            if let Some(p) = previous {
+                caret += scaled.kern(p, id);
+            }
+            let glyph = id.with_scale_and_position(scale, point(caret, baseline));
+            if let Some(outline) = font.outline_glyph(glyph) {
+                let bounds = outline.px_bounds();
+                let mut pixels = Vec::new();
+                outline.draw(|x, y, cover| {
+                    pixels.push((
+                        bounds.min.x as i32 + x as i32,
+                        bounds.min.y as i32 + y as i32,
+                        cover,
+                    ))
+                });
+                for (x, y, cover) in pixels {
+                    let (x, y) = transform.transform(x + dx, y + dy);
+                    self.blend((pos.0 + x, pos.1 + y), colour, f64::from(cover));
+                }
+            }
+            caret += scaled.h_advance(id);
+            previous = Some(id);
+        }
+        Ok(())
+    }
 }
 
 /// Text of `size` pixels in the figures' font.
@@ -62,8 +176,8 @@ pub fn figure(
     let mut rgb = vec![255u8; 3 * width as usize * height as usize];
     let fail = |e: &dyn std::fmt::Display| DriverError::Usage(format!("{}: {e}", path.display()));
     (|| -> Drawn {
-        let root = BitMapBackend::with_buffer(&mut rgb, (width, height)).into_drawing_area();
-        let body = root.titled(title, (FONT, 26).into_font().style(FontStyle::Bold))?;
+        let root = Canvas::new(&mut rgb, (width, height)).into_drawing_area();
+        let body = root.titled(title, text(24))?;
         draw(&body)?;
         root.present()?;
         Ok(())
@@ -130,10 +244,17 @@ impl Axis {
         Axis::Linear(lo - room, hi + room)
     }
 
-    /// A logarithmic axis holding the positive `values` with a factor 1.5 of room each side.
+    /// A logarithmic axis holding the positive `values` with a factor 1.5 of room each side;
+    /// widened to whole decades where the values span less than one and a half (plotters puts
+    /// no numbers on a shorter logarithmic axis).
     pub fn log_around(values: impl IntoIterator<Item = f64>) -> Axis {
         let (lo, hi) = extent(values.into_iter().filter(|v| *v > 0.0));
-        Axis::Log(lo / 1.5, hi * 1.5)
+        if (hi / lo).log10() < 1.5 {
+            let decade = |x: f64, round: fn(f64) -> f64| 10f64.powf(round(x.log10()));
+            Axis::Log(decade(lo / 1.2, f64::floor), decade(hi * 1.2, f64::ceil))
+        } else {
+            Axis::Log(lo / 1.5, hi * 1.5)
+        }
     }
 }
 
@@ -446,7 +567,11 @@ impl Grid {
             .margin(16)
             .x_label_area_size(56)
             .y_label_area_size(84)
-            .build_cartesian_2d((0..nx).into_segmented(), (0..ny).into_segmented())?;
+            // a segmented range a..b has a segment for b too
+            .build_cartesian_2d(
+                (0..nx.max(1) - 1).into_segmented(),
+                (0..ny.max(1) - 1).into_segmented(),
+            )?;
         let name = |values: &[String], v: &SegmentValue<u32>| match v {
             SegmentValue::CenterOf(i) => values.get(*i as usize).cloned().unwrap_or_default(),
             _ => String::new(),
@@ -484,8 +609,8 @@ impl Grid {
                 note.clone(),
                 centre,
                 text(15).pos(plotters::style::text_anchor::Pos::new(
-                    plotters::style::text_anchor::HPos::Center,
-                    plotters::style::text_anchor::VPos::Center,
+                    HPos::Center,
+                    VPos::Center,
                 )),
             )
         }))?;
