@@ -218,14 +218,12 @@ pub fn validate_impacts(e: f64, mu: f64, dir: &Path) -> Result<bool, DriverError
     }
     let png = dir.join("dem_impacts_rebound.png");
     let speed = dem_impacts::custom_constants::SPEED;
-    let points: Vec<_> = sweep
+    let points: Vec<figures::Impact> = sweep
         .iter()
-        .map(|o| {
-            (
-                o.theta_deg,
-                o.rebound_deg,
-                (o.spin.0 / speed, o.spin.1 / speed),
-            )
+        .map(|o| figures::Impact {
+            theta: o.theta_deg,
+            rebound: o.rebound_deg,
+            spin: (o.spin.0 / speed, o.spin.1 / speed),
         })
         .collect();
     figures::dem_impacts(

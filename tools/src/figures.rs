@@ -347,15 +347,21 @@ pub fn dem_bounce(path: &Path, title: &str, e: f64, bounces: &[Bounce]) -> Resul
     pair(path, title, &apex, &rest)
 }
 
+/// One oblique impact of `validate dem_impacts`.
+pub struct Impact {
+    /// Angle of incidence from the normal (°).
+    pub theta: f64,
+    /// Rebound angle from the normal (°): measured and rigid-body.
+    pub rebound: (f64, f64),
+    /// Rebound spin ω′R / v: measured and rigid-body.
+    pub spin: (f64, f64),
+}
+
 /// `validate dem_impacts`: rebound angle (left) and rebound spin (right) against the angle of
-/// incidence; each entry `(θ, (measured, rigid) rebound angle, (measured, rigid) ω'R / v)`.
-pub fn dem_impacts(
-    path: &Path,
-    title: &str,
-    sweep: &[(f64, (f64, f64), (f64, f64))],
-) -> Result<(), DriverError> {
-    let theta: Vec<f64> = sweep.iter().map(|s| s.0).collect();
-    let chart = |y: &str, f: &dyn Fn(&(f64, (f64, f64), (f64, f64))) -> (f64, f64)| {
+/// incidence, with the rigid-body Coulomb solution.
+pub fn dem_impacts(path: &Path, title: &str, sweep: &[Impact]) -> Result<(), DriverError> {
+    let theta: Vec<f64> = sweep.iter().map(|s| s.theta).collect();
+    let chart = |y: &str, f: &dyn Fn(&Impact) -> (f64, f64)| {
         let mut c = LineChart::fitted(
             "angle of incidence from the normal (°)",
             y,
@@ -381,8 +387,8 @@ pub fn dem_impacts(
     pair(
         path,
         title,
-        &chart("rebound angle from the normal (°)", &|s| s.1),
-        &chart("rebound spin ω′R / v", &|s| s.2),
+        &chart("rebound angle from the normal (°)", &|s| s.rebound),
+        &chart("rebound spin ω′R / v", &|s| s.spin),
     )
 }
 
@@ -488,13 +494,14 @@ mod tests {
             drawn("bounce", |p| dem_bounce(p, "bounce", 0.5, &bounces)).1,
             TWO.1
         );
-        let sweep: Vec<_> = (0..8)
+        let sweep: Vec<Impact> = (0..8)
             .map(|k| {
-                (
-                    10.0 * k as f64,
-                    (9.0 * k as f64, 9.0 * k as f64),
-                    (0.1 * k as f64, 0.1 * k as f64),
-                )
+                let x = k as f64;
+                Impact {
+                    theta: 10.0 * x,
+                    rebound: (9.0 * x, 9.0 * x),
+                    spin: (0.1 * x, 0.1 * x),
+                }
             })
             .collect();
         assert_eq!(
