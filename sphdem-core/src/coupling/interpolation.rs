@@ -1,0 +1,140 @@
+//! The fluid seen by a grain: its velocity and porosity at the grain's centre by
+//! Shepard-normalised SPH interpolation (Robinson et al. 2014; `coupling-and-dem.md` §1.2),
+//!
+//! S_j = Σ_b (m_b/ρ_b) W(r_jb, h_b), u_j = Σ_b (m_b/ρ_b) u_b W(r_jb, h_b) / S_j,
+//!
+//! and likewise ε_j from the fluid particles' porosities. A grain whose Shepard sum S_j is
+//! below one half lies outside the fluid (above the free surface, or in a gap): it is not
+//! coupled.
+
+use crate::cross::CrossLists;
+use crate::data::ParticleData;
+use crate::dem::particle::DemParticle;
+use crate::kernel::Normalised;
+use crate::particle::Particle;
+use glam::DVec3;
+
+/// Below this Shepard sum a grain is outside the fluid and not coupled.
+pub const MIN_SHEPARD: f64 = 0.5;
+
+/// The fluid at one grain.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct FluidAtGrain {
+    /// The interpolated fluid velocity u_j.
+    pub velocity: DVec3,
+    /// The interpolated porosity ε_j.
+    pub porosity: f64,
+    /// The Shepard sum S_j (≈ 1 inside the fluid).
+    pub shepard: f64,
+}
+
+/// The fluid at every local grain of `grains` (in `out`, in the order of `grains.locals()`;
+/// `None` for a grain outside the fluid, S_j < [`MIN_SHEPARD`]), from the fluid particles of
+/// `fluid` (owned and ghosts) in `lists` (built from `grains` into `fluid` with radius
+/// `K::SUPPORT`·h_max), with `porosity[b]` the porosity of fluid particle b in the order of
+/// `fluid.all()`.
+pub fn fluid_at_grains<K: Normalised<DVec3>>(
+    grains: &ParticleData<DVec3, DemParticle>,
+    fluid: &ParticleData<DVec3, Particle<DVec3>>,
+    lists: &CrossLists<DVec3>,
+    porosity: &[f64],
+    out: &mut Vec<Option<FluidAtGrain>>,
+) {
+    assert_eq!(
+        porosity.len(),
+        fluid.all().len(),
+        "one porosity per fluid particle"
+    );
+    grains.gather_cross(fluid, lists, out, |_, _, near| {
+        let (mut s, mut u, mut eps) = (0.0, DVec3::ZERO, 0.0);
+        for n in near {
+            let w = n.p.mass / n.p.dens * K::w(n.r, n.p.h);
+            s += w;
+            u += n.p.v * w;
+            eps += porosity[n.index] * w;
+        }
+        (s >= MIN_SHEPARD).then(|| FluidAtGrain {
+            velocity: u / s,
+            porosity: eps / s,
+            shepard: s,
+        })
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::globals::Globals;
+    use crate::halo::{Boundaries, SerialHalo};
+    use crate::kernel::{KernelShape, Wendland};
+
+    #[test]
+    fn uniform_fluid_is_seen_exactly_and_a_grain_outside_is_not_coupled() {
+        // fluid on a lattice of spacing 0.1 filling z < 0.5 of a unit box periodic in x and y,
+        // moving uniformly at u = (0.3, −0.1, 0.2), with porosity 0.8 everywhere; mass ρ0 dx³
+        let (n, dx) = (10usize, 0.1);
+        let u = DVec3::new(0.3, -0.1, 0.2);
+        let fluid: Vec<_> = (0..n * n * 5)
+            .map(|i| {
+                let r = DVec3::new((i % n) as f64, ((i / n) % n) as f64, (i / (n * n)) as f64);
+                Particle::sph(
+                    i as u64,
+                    (r + 0.5) * dx,
+                    u,
+                    1000.0,
+                    1000.0 * dx * dx * dx,
+                    1.3 * dx,
+                )
+            })
+            .collect();
+        let bounds = Boundaries {
+            lower: DVec3::ZERO,
+            upper: DVec3::ONE,
+            periodic: [true, true, false],
+            ghost: [0; 6],
+            dens_drop: [0.0; 3],
+        };
+        let mut fluid = ParticleData::new(
+            fluid,
+            2.0,
+            Box::new(SerialHalo::new(bounds.clone())),
+            Globals::default(),
+        );
+        fluid.rebuild().unwrap();
+        // one grain inside the fluid, one near its surface, one far above it
+        let grains = [0.25, 0.5, 0.9]
+            .iter()
+            .enumerate()
+            .map(|(i, &z)| {
+                DemParticle::sphere(
+                    i as u64,
+                    DVec3::new(0.43, 0.61, z),
+                    DVec3::ZERO,
+                    0.01,
+                    2500.0,
+                )
+            })
+            .collect();
+        let mut grains = ParticleData::new(
+            grains,
+            2.1,
+            Box::new(SerialHalo::new(bounds)),
+            Globals::default(),
+        );
+        grains.rebuild().unwrap();
+        let mut lists = CrossLists::default();
+        lists.build(&grains, &fluid, Wendland::SUPPORT * 1.3 * dx);
+        let porosity = vec![0.8; fluid.all().len()];
+        let mut out = Vec::new();
+        fluid_at_grains::<Wendland>(&grains, &fluid, &lists, &porosity, &mut out);
+        let inside = out[0].expect("the grain inside the fluid is coupled");
+        assert!((inside.velocity - u).length() < 1e-14, "{inside:?}");
+        assert!((inside.porosity - 0.8).abs() < 1e-14);
+        assert!((inside.shepard - 1.0).abs() < 0.02, "{inside:?}");
+        // at the surface the sum is about one half, and what is seen is still the fluid's
+        if let Some(surface) = out[1] {
+            assert!((surface.velocity - u).length() < 1e-14);
+        }
+        assert_eq!(out[2], None, "a grain above the fluid is not coupled");
+    }
+}
