@@ -13,6 +13,7 @@ use crate::fields::Fields;
 use crate::particle::Particle;
 use crate::species::Species;
 use crate::vector::Vector;
+use rayon::prelude::*;
 use std::ops::Range;
 
 /// How particles and reductions travel between ranks.
@@ -116,9 +117,10 @@ impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
 }
 
 /// Where a ghost refresh reads each owner's ghost state and writes each ghost's.
-trait GhostSlots<G> {
+trait GhostSlots<G>: Sync {
     fn state(&self, i: usize) -> G;
-    fn set_state(&mut self, i: usize, g: &G);
+    /// Set the ghost states of `range` to `states`, in parallel.
+    fn set_states(&mut self, range: Range<usize>, states: &[G]);
 }
 
 /// The particles themselves.
@@ -129,23 +131,27 @@ impl<V: Vector, P: Species<V>> GhostSlots<P::Ghost> for Whole<'_, V, P> {
     fn state(&self, i: usize) -> P::Ghost {
         self.0[i].ghost()
     }
-    #[inline(always)]
-    fn set_state(&mut self, i: usize, g: &P::Ghost) {
-        self.0[i].set_ghost(g)
+    fn set_states(&mut self, range: Range<usize>, states: &[P::Ghost]) {
+        self.0[range]
+            .par_iter_mut()
+            .zip(states.par_iter())
+            .for_each(|(p, g)| p.set_ghost(g));
     }
 }
 
 /// An array of ghost states in the particles' order.
 struct States<'a, G>(&'a mut [G]);
 
-impl<G: Copy> GhostSlots<G> for States<'_, G> {
+impl<G: Copy + Send + Sync> GhostSlots<G> for States<'_, G> {
     #[inline(always)]
     fn state(&self, i: usize) -> G {
         self.0[i]
     }
-    #[inline(always)]
-    fn set_state(&mut self, i: usize, g: &G) {
-        self.0[i] = *g
+    fn set_states(&mut self, range: Range<usize>, states: &[G]) {
+        self.0[range]
+            .par_iter_mut()
+            .zip(states.par_iter())
+            .for_each(|(p, g)| *p = *g);
     }
 }
 
@@ -160,26 +166,26 @@ impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
         );
         for link in &self.links {
             send.clear();
-            send.extend(
+            let owners = &*slots;
+            send.par_extend(
                 link.send
-                    .iter()
-                    .map(|(i, t)| slots.state(*i as usize).transformed(t)),
+                    .par_iter()
+                    .map(|(i, t)| owners.state(*i as usize).transformed(t)),
             );
-            arrived.clear();
-            if link.local {
-                arrived.extend_from_slice(&send);
+            let states = if link.local {
+                &send
             } else {
+                arrived.clear();
                 self.transport
                     .swap(link.to, link.from, link.tag, &send, &mut arrived);
-            }
+                &arrived
+            };
             assert_eq!(
-                arrived.len(),
+                states.len(),
                 link.recv.len(),
                 "a neighbour's ghost list changed between rebuilds"
             );
-            for (k, g) in link.recv.clone().zip(&arrived) {
-                slots.set_state(k, g);
-            }
+            slots.set_states(link.recv.clone(), states);
         }
         (self.ghost_send, self.ghost_recv) = (send, arrived);
     }
