@@ -32,7 +32,8 @@ pub struct FluidAtGrain {
 /// `None` for a grain outside the fluid, S_j < [`MIN_SHEPARD`]), from the fluid particles of
 /// `fluid` (owned and ghosts) in `lists` (built from `grains` into `fluid` with radius
 /// `K::SUPPORT`·h_max), with `porosity[b]` the porosity of fluid particle b in the order of
-/// `fluid.all()`.
+/// `fluid.all()`, ghosts included ([`crate::coupling::porosity::porosity`] gives the owned
+/// particles'; the ghosts' come from their owners).
 pub fn fluid_at_grains<K: Normalised<DVec3>>(
     grains: &ParticleData<DVec3, DemParticle>,
     fluid: &ParticleData<DVec3, Particle<DVec3>>,

@@ -20,9 +20,10 @@ pub const NO_CONTACT: u64 = u64::MAX;
 pub const WALL_TAG: u64 = u64::MAX - 1024;
 
 /// One DEM grain. Forces and torques are stored as accelerations (per unit mass and per unit
-/// moment of inertia), as the seed stores every force. The fields a step reads and writes come
-/// first (`repr(C)`), so a pass over the grains touches the first three cache lines of each and
-/// not the contact history behind them.
+/// moment of inertia), as the seed stores every force. The motion and fixed properties come
+/// first (`repr(C)`), so that filling a run's working arrays from the grains (after each
+/// rebuild) reads the first three cache lines of each and the contact history only where the
+/// grain holds one.
 #[derive(Copy, Clone, Debug, PartialEq)]
 #[repr(C)]
 pub struct DemParticle {

@@ -52,7 +52,8 @@ pub trait DemHooks {
     /// After the contact forces and gravity, before the second half kick: accelerations added
     /// to `f` here act on this step. Positions are at the full step, velocities at the half step.
     fn after_forces(&mut self, _grains: Grains<'_>) {}
-    /// After the step: every grain has its full-step velocity.
+    /// After the step: every grain has its full-step velocity. (A state made non-finite here is
+    /// reported by the next step's rebuild.)
     fn after_step(&mut self, _grains: Grains<'_>) {}
 }
 
@@ -158,6 +159,18 @@ impl Located<DVec3> for Predicted {
     #[inline(always)]
     fn smoothing_length(&self) -> f64 {
         self.radius
+    }
+}
+
+impl Working {
+    /// Forget the working state (nothing is written back until the next check-out).
+    fn clear(&mut self) {
+        self.motion.clear();
+        self.bodies.clear();
+        self.predicted.clear();
+        self.contacts.clear();
+        self.history.clear();
+        self.next.clear();
     }
 }
 
@@ -429,7 +442,7 @@ impl<S: DemScheme> DemSimulation<S> {
 
     /// Step to time `end` with steps of DEM_DT, the last one shortened to end exactly there (a
     /// step of at most DEM_DT·(1 + 1e-9) finishes the interval), calling `progress` with the
-    /// globals after each step: a run between two outputs.
+    /// globals before the first step and after each: a run between two outputs.
     pub fn run_until(
         &mut self,
         end: f64,
@@ -563,7 +576,12 @@ impl<S: DemScheme> DemSimulation<S> {
             return Ok(());
         }
         self.check_in();
-        self.data.rebuild()?;
+        if let Err(e) = self.data.rebuild() {
+            // the rebuild may have moved, wrapped or sent away grains: the working state no
+            // longer matches them, and must not be written back over them
+            self.work.clear();
+            return Err(e);
+        }
         self.check_out();
         self.predict(0, half);
         Ok(())

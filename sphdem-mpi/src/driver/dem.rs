@@ -114,8 +114,10 @@ pub struct DemReport {
 
 impl DemReport {
     /// Where this rank's stepping time went, one line: the contact sums (with the second half
-    /// kick when it is fused into them), the neighbour refresh (ghost motion, rebuilds; the
-    /// halo's share of it) and the rest (kicks, drift, checks), as shares of the step time.
+    /// kick when it is fused into them), the neighbour refresh (ghost motion, rebuilds), the
+    /// halo (its share of the refresh, plus the rebuilds at startup and after each restart
+    /// written, which are outside the steps) and the rest (kicks, drift, checks), as shares of
+    /// the step time.
     pub fn phases(&self) -> String {
         let t = &self.timers;
         let share = |x: f64| 100.0 * x / t.step.max(f64::MIN_POSITIVE);

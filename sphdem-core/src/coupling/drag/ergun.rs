@@ -5,8 +5,8 @@
 //!
 //! per unit bed volume, so the force on one grain is f = β w V_p/(1 − ε) with V_p = π d³/6.
 //! This is the textbook form, not the original code's (which writes β on the superficial slip
-//! and differs from it by powers of ε, `coupling-and-dem.md` §1.3); it is the law of the
-//! packed beds it was fitted to, which the `ergun` case checks.
+//! and differs from it by powers of ε, `coupling-and-dem.md` §1.3): it is the pressure drop of
+//! the packed beds the law was fitted to, shared among the grains of the bed.
 
 use super::{sphere_volume, DragLaw, Fluid};
 use glam::DVec3;
