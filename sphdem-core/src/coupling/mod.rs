@@ -3,10 +3,12 @@
 //! simulations using two-way-coupled mesoscale SPH–DEM and validation", Int. J. Multiphase Flow
 //! 59, 121–134, 2014).
 //!
-//! This module holds the pieces of the model: the drag laws and the terminal velocities they
-//! give (which the validation cases compare against), the porosity of the fluid from the
-//! grains, and the fluid seen by each grain.
+//! This module holds the pieces of the model: the coupling constants and their checks (with the
+//! coupling time-step limit), the drag laws and the terminal velocities they give (which the
+//! validation cases compare against), the porosity of the fluid from the grains, and the fluid
+//! seen by each grain.
 
+pub mod constants;
 pub mod drag;
 pub mod interpolation;
 pub mod porosity;
