@@ -5,11 +5,12 @@
 //!
 //! This module holds the pieces of the model: the coupling constants and their checks (with the
 //! coupling time-step limit), the drag laws and the terminal velocities they give (which the
-//! validation cases compare against), the porosity of the fluid from the grains, and the fluid
-//! seen by each grain.
+//! validation cases compare against), the porosity of the fluid from the grains, the fluid
+//! seen by each grain, and the grains' reaction on the fluid.
 
 pub mod constants;
 pub mod drag;
 pub mod interpolation;
 pub mod porosity;
+pub mod reaction;
 pub mod terminal;

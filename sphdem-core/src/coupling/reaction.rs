@@ -1,0 +1,174 @@
+//! The reaction of the grains on the fluid, momentum-conserving (Robinson et al. 2014;
+//! `coupling-and-dem.md` §1.1): each grain j's coupling force f_j (drag, pressure gradient and
+//! viscous) goes back to the fluid particles around it, shared by the coupling kernel with the
+//! weights that sum to one at the grain,
+//!
+//! S_j = Σ_b (m_b/ρ_b) W(r_jb, h_c), a_a = f_a/m_a = −(1/ρ_a) Σ_j f_j W(r_aj, h_c)/S_j,
+//!
+//! so Σ_a m_a a_a = −Σ_j f_j exactly when every S_j is summed over the same fluid particles:
+//! what the grains gain the fluid loses. Both sums gather (each particle writes only its own
+//! value), so a run is bit-identical on any number of threads and ranks.
+
+use crate::cross::CrossLists;
+use crate::data::ParticleData;
+use crate::dem::particle::DemParticle;
+use crate::kernel::Normalised;
+use crate::particle::Particle;
+use glam::DVec3;
+
+/// The coupling Shepard sum S_j = Σ_b (m_b/ρ_b) W(r_jb, h_c) at every local grain (in `out`),
+/// over the fluid particles in `lists` (built from `grains` into `fluid` with radius
+/// `K::SUPPORT`·h_c).
+pub fn coupling_shepard<K: Normalised<DVec3>>(
+    grains: &ParticleData<DVec3, DemParticle>,
+    fluid: &ParticleData<DVec3, Particle<DVec3>>,
+    lists: &CrossLists<DVec3>,
+    h_c: f64,
+    out: &mut Vec<f64>,
+) {
+    grains.gather_cross(fluid, lists, out, |_, _, near| {
+        near.map(|n| n.p.mass / n.p.dens * K::w(n.r, h_c)).sum()
+    });
+}
+
+/// The reaction acceleration a_a = −(1/ρ_a) Σ_j f_j W(r_aj, h_c)/S_j at every local fluid
+/// particle (in `out`), over the grains in `lists` (built from `fluid` into `grains` with radius
+/// `K::SUPPORT`·h_c), with `force[j]` and `shepard[j]` the coupling force and Shepard sum of
+/// grain j in the order of `grains.all()`, ghosts included (a grain with S_j = 0 sees no fluid
+/// and gives nothing back).
+pub fn reaction<K: Normalised<DVec3>>(
+    fluid: &ParticleData<DVec3, Particle<DVec3>>,
+    grains: &ParticleData<DVec3, DemParticle>,
+    lists: &CrossLists<DVec3>,
+    force: &[DVec3],
+    shepard: &[f64],
+    h_c: f64,
+    out: &mut Vec<DVec3>,
+) {
+    let n = grains.all().len();
+    assert!(
+        force.len() == n && shepard.len() == n,
+        "one force and Shepard sum per grain"
+    );
+    fluid.gather_cross(grains, lists, out, |_, a, near| {
+        let mut sum = DVec3::ZERO;
+        for g in near {
+            let s = shepard[g.index];
+            if s > 0.0 {
+                sum += force[g.index] * (K::w(g.r, h_c) / s);
+            }
+        }
+        -sum / a.dens
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::globals::Globals;
+    use crate::halo::{Boundaries, SerialHalo};
+    use crate::kernel::{KernelShape, Wendland};
+    use crate::random::unit_deviate;
+
+    #[test]
+    fn the_fluid_loses_what_the_grains_gain() {
+        // fluid on a jittered lattice of spacing 0.1 filling the unit cube (closed box, so no
+        // ghosts), 40 grains at random inside it with random coupling forces
+        let n = 10usize;
+        let fluid: Vec<_> = (0..n * n * n)
+            .map(|i| {
+                let k = i as u64;
+                let r = DVec3::new((i % n) as f64, ((i / n) % n) as f64, (i / (n * n)) as f64);
+                let jitter = DVec3::new(
+                    unit_deviate(3 * k),
+                    unit_deviate(3 * k + 1),
+                    unit_deviate(3 * k + 2),
+                );
+                let dens = 1000.0 * (1.0 + 0.05 * unit_deviate(5000 + k));
+                Particle::sph(
+                    k,
+                    (r + 0.5 + 0.2 * jitter) * 0.1,
+                    DVec3::ZERO,
+                    dens,
+                    1.0,
+                    0.13,
+                )
+            })
+            .collect();
+        let bounds = Boundaries {
+            lower: DVec3::ZERO,
+            upper: DVec3::ONE,
+            periodic: [false; 3],
+            ghost: [0; 6],
+            dens_drop: [0.0; 3],
+        };
+        let mut fluid = ParticleData::new(
+            fluid,
+            2.0,
+            Box::new(SerialHalo::new(bounds.clone())),
+            Globals::default(),
+        );
+        fluid.rebuild().unwrap();
+        let grains: Vec<_> = (0..40u64)
+            .map(|j| {
+                let r = DVec3::new(
+                    unit_deviate(9000 + 3 * j),
+                    unit_deviate(9001 + 3 * j),
+                    unit_deviate(9002 + 3 * j),
+                );
+                DemParticle::sphere(j, DVec3::splat(0.5) + 0.35 * r, DVec3::ZERO, 0.005, 2500.0)
+            })
+            .collect();
+        let mut grains = ParticleData::new(
+            grains,
+            2.1,
+            Box::new(SerialHalo::new(bounds)),
+            Globals::default(),
+        );
+        grains.rebuild().unwrap();
+        let h_c = 0.12;
+        let reach = Wendland::SUPPORT * h_c;
+        let (mut to_fluid, mut to_grains) = (CrossLists::default(), CrossLists::default());
+        to_fluid.build(&grains, &fluid, reach);
+        to_grains.build(&fluid, &grains, reach);
+        let mut shepard = Vec::new();
+        coupling_shepard::<Wendland>(&grains, &fluid, &to_fluid, h_c, &mut shepard);
+        assert!(
+            shepard.iter().all(|&s| (0.8..1.2).contains(&s)),
+            "{shepard:?}"
+        );
+        let force: Vec<DVec3> = grains
+            .all()
+            .iter()
+            .map(|g| {
+                let k = 20_000 + 3 * g.tag;
+                DVec3::new(unit_deviate(k), unit_deviate(k + 1), unit_deviate(k + 2)) * 1e-6
+            })
+            .collect();
+        let mut accel = Vec::new();
+        reaction::<Wendland>(
+            &fluid, &grains, &to_grains, &force, &shepard, h_c, &mut accel,
+        );
+        let lost: DVec3 = fluid
+            .locals()
+            .iter()
+            .zip(&accel)
+            .map(|(p, a)| *a * p.mass)
+            .sum();
+        let gained: DVec3 = force.iter().sum();
+        assert!(
+            (lost + gained).length() < 1e-12 * gained.length(),
+            "fluid {lost} against grains {gained}"
+        );
+        // and the reaction is local: a fluid particle beyond every grain's reach gets none
+        let far: Vec<&DVec3> = fluid
+            .locals()
+            .iter()
+            .zip(&accel)
+            .filter(|(p, _)| grains.all().iter().all(|g| (p.r - g.r).length() >= reach))
+            .map(|(_, a)| a)
+            .collect();
+        assert!(far.len() > 100, "{}", far.len());
+        assert!(far.iter().all(|a| **a == DVec3::ZERO));
+    }
+}
