@@ -30,6 +30,23 @@ fn kind_name(iam: i64) -> String {
 /// Field data that are globals, not parameters.
 const GLOBALS: [&str; 6] = ["TIME", "STEP", "DT", "OUTPUT", "CUSTOM", "PIECES"];
 
+/// The parameters only the fluid uses (every restart carries them), left out of the listing of
+/// a restart that holds no fluid particle.
+const FLUID_ONLY: [&str; 12] = [
+    "GAMMA",
+    "PRB",
+    "REFD",
+    "DENS",
+    "SPSOUND",
+    "VISCOSITY",
+    "HFAC",
+    "PSEP",
+    "CFL",
+    "SHIFTING",
+    "DAMPTIME",
+    "DENS_DROP",
+];
+
 /// A number as short as reads well: exact where that is short ("0.5", "1000"), else to six
 /// decimals ("14285.714286") or six significant digits ("1.234568e-7").
 fn number(x: f64) -> String {
@@ -115,11 +132,23 @@ pub fn inspect(name: &str, step: u64) -> Result<String, DriverError> {
     };
     let fields: Vec<&str> = vtu.point_data.iter().map(|a| a.name.as_str()).collect();
     let _ = writeln!(s, "  per particle: position, {}", fields.join(", "));
-    let _ = writeln!(s, "  parameters (customConstants.rs names):");
+    let grains_only = kinds
+        .keys()
+        .all(|&k| k == Kind::Dem as i64 || k == Kind::DemBoundary as i64);
+    let _ = writeln!(
+        s,
+        "  parameters (customConstants.rs names){}:",
+        if grains_only {
+            "; the fluid's are left out (no fluid particles)"
+        } else {
+            ""
+        }
+    );
     let params: Vec<String> = vtu
         .field
         .iter()
         .filter(|a| !GLOBALS.contains(&a.name.as_str()))
+        .filter(|a| !(grains_only && FLUID_ONLY.contains(&a.name.as_str())))
         .map(|a| format!("{} = {}", a.name, numbers(&a.values.to_f64())))
         .collect();
     // two to a line, in columns

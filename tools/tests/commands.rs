@@ -113,5 +113,25 @@ fn dem_bounce_draws_its_apexes() {
         png_size(&dir.join("dem_bounce/dem_bounce_apexes.png")),
         (1500, 650)
     );
+    // its initial state inspects with the DEM constants and without the fluid's
+    let init = dir.join("dem_bounce/bounce");
+    let out = sphdem(&["inspect", init.to_str().unwrap(), "0"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{text}");
+    for expected in [
+        "particles 1: 1 DEM grains",
+        "DEM_K = ",
+        "DEM_DT = ",
+        "left out",
+    ] {
+        assert!(text.contains(expected), "no {expected:?} in\n{text}");
+    }
+    // (whole names: DEMGAMMA is the DEM's)
+    for fluid_only in ["GAMMA", "SPSOUND", "VISCOSITY"] {
+        assert!(
+            !text.split_whitespace().any(|w| w == fluid_only),
+            "{fluid_only} in\n{text}"
+        );
+    }
     std::fs::remove_dir_all(dir).unwrap();
 }
