@@ -11,21 +11,8 @@ use glam::DVec3;
 use sphdem_core::dem::particle::DemParticle;
 use sphdem_core::hooks::NoHooks;
 use sphdem_io::restart::read_restart_all;
-use sphdem_mpi::driver::{run_dem, write_dem_initial, DriverError, RunArgs, SetupArgs};
+use sphdem_mpi::driver::{run_dem, write_dem_initial, DriverError, SetupArgs};
 use std::path::Path;
-
-fn run_args(init: &str, out: &str) -> RunArgs {
-    RunArgs {
-        input: init.into(),
-        step: 0,
-        output: out.into(),
-        maxtime: None,
-        overwrite: true,
-        quiet: true,
-        base64: false,
-        split: None,
-    }
-}
 
 /// The first five apexes of the bouncing sphere at restitution `e` (fewer where the sphere
 /// comes to rest sooner) against e^(2n) h0 and the reference with gravity in contact; PASS when
@@ -54,7 +41,11 @@ pub fn validate_bounce(e: f64, dir: &Path) -> Result<bool, DriverError> {
         dem_bounce::walls(),
     )?;
     let mut apexes = Apexes::default();
-    let report = run_dem::<Bounce>(&run_args(&init, &out), dem_bounce::walls(), &mut apexes)?;
+    let report = run_dem::<Bounce>(
+        &crate::run_from_start(&init, &out, true),
+        dem_bounce::walls(),
+        &mut apexes,
+    )?;
     // five apexes, or as many as the reference has before the sphere comes to rest
     let reference = reference_apexes(&case, 5);
     let n = reference.len();
@@ -148,7 +139,11 @@ pub fn bench_settling(maxtime: f64, layers: usize, dir: &Path) -> Result<(), Dri
             .to_string_lossy()
             .into_owned();
         let report = pool.install(|| {
-            run_dem::<Settling>(&run_args(&init, &out), dem_settling::walls(), &mut NoHooks)
+            run_dem::<Settling>(
+                &crate::run_from_start(&init, &out, true),
+                dem_settling::walls(),
+                &mut NoHooks,
+            )
         })?;
         let speed = report.grains as f64 * report.steps as f64 / report.step_seconds;
         println!(
@@ -185,7 +180,11 @@ pub fn validate_impacts(e: f64, mu: f64, dir: &Path) -> Result<bool, DriverError
         dem_impacts::dem_params(&case),
         dem_impacts::walls(),
     )?;
-    let report = run_dem::<Impacts>(&run_args(&init, &out), dem_impacts::walls(), &mut NoHooks)?;
+    let report = run_dem::<Impacts>(
+        &crate::run_from_start(&init, &out, true),
+        dem_impacts::walls(),
+        &mut NoHooks,
+    )?;
     let last = read_restart_all::<DVec3, DemParticle>(&out, report.last_output)?;
     let (rebound, energy, sweep) = dem_impacts::outcomes(&last.particles, &case);
     let e_pair = dem_impacts::pair_restitution(&case);

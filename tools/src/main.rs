@@ -211,6 +211,21 @@ fn make_dir(dir: &Path) -> Result<(), DriverError> {
     std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))
 }
 
+/// The arguments of `run INIT 0 OUT` for a case the tools set up themselves: from the initial
+/// state, to the project's MAXTIME, over any earlier output, `quiet` without progress lines.
+fn run_from_start(init: &str, out: &str, quiet: bool) -> RunArgs {
+    RunArgs {
+        input: init.into(),
+        step: 0,
+        output: out.into(),
+        maxtime: None,
+        overwrite: true,
+        quiet,
+        base64: false,
+        split: None,
+    }
+}
+
 fn validate(nx: usize, dir: &Path, bound: f64) -> Result<bool, DriverError> {
     let dir = dir.join(format!("taylor_green_nx{nx}"));
     make_dir(&dir)?;
@@ -236,19 +251,7 @@ fn validate(nx: usize, dir: &Path, bound: f64) -> Result<bool, DriverError> {
         taylor_green::initial_particles(&case),
         params,
     )?;
-    let report = run::<TaylorGreen, _>(
-        &RunArgs {
-            input: init,
-            step: 0,
-            output: out.clone(),
-            maxtime: None,
-            overwrite: true,
-            quiet: false,
-            base64: false,
-            split: None,
-        },
-        Hooks::new,
-    )?;
+    let report = run::<TaylorGreen, _>(&crate::run_from_start(&init, &out, false), Hooks::new)?;
     let table = globals_file::read_table(&naming::globals(&out, 0))?;
     let col = |name: &str| {
         table

@@ -6,7 +6,7 @@ use crate::{figures, io_err, make_dir};
 use poiseuille::custom_constants::{BODY_FORCE, VISCOSITY};
 use poiseuille::{exact_velocity, Case, Channel, Hooks};
 use sphdem_io::{globals_file, naming, vtk::Vtu};
-use sphdem_mpi::driver::{run, write_initial, DriverError, RunArgs, SetupArgs};
+use sphdem_mpi::driver::{run, write_initial, DriverError, SetupArgs};
 use std::path::Path;
 
 /// (y, u) of every particle of output `k` of run `out`.
@@ -53,19 +53,7 @@ pub fn validate(dir: &Path, bound: f64) -> Result<bool, DriverError> {
         poiseuille::initial_particles(&case),
         params,
     )?;
-    let report = run::<Channel, _>(
-        &RunArgs {
-            input: init,
-            step: 0,
-            output: out.clone(),
-            maxtime: None,
-            overwrite: true,
-            quiet: false,
-            base64: false,
-            split: None,
-        },
-        Hooks::new,
-    )?;
+    let report = run::<Channel, _>(&crate::run_from_start(&init, &out, false), Hooks::new)?;
     let times = globals_file::read_table(&naming::globals(&out, 0))?
         .column("time")
         .ok_or_else(|| io_err(&naming::globals(&out, 0), "no time column"))?;
