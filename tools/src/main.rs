@@ -314,8 +314,9 @@ fn validate(nx: usize, dir: &Path, bound: f64) -> Result<bool, DriverError> {
     Ok(ok)
 }
 
-/// A picture of the particles of output `k` of run `out` of a case at `nx`, coloured by |v|.
-fn particle_snapshot(out: &str, k: u64, dir: &Path, case: &Case) -> Result<PathBuf, DriverError> {
+/// The positions and velocities (three components each, flat) of the particles of rank 0's
+/// piece of output `k` of run `out`.
+fn positions_and_velocities(out: &str, k: u64) -> Result<(Vec<f64>, Vec<f64>), DriverError> {
     let path = naming::output_vtu(out, k, 0);
     let vtu = sphdem_io::vtk::Vtu::read(&path)?;
     let missing = |what: &str| io_err(&path, format!("no {what} array; was it written by sphdem?"));
@@ -330,6 +331,12 @@ fn particle_snapshot(out: &str, k: u64, dir: &Path, case: &Case) -> Result<PathB
         .ok_or_else(|| missing("v"))?
         .values
         .to_f64();
+    Ok((r, v))
+}
+
+/// A picture of the particles of output `k` of run `out` of a case at `nx`, coloured by |v|.
+fn particle_snapshot(out: &str, k: u64, dir: &Path, case: &Case) -> Result<PathBuf, DriverError> {
+    let (r, v) = positions_and_velocities(out, k)?;
     let time = globals_file::read_table(&naming::globals(out, 0))?
         .column("time")
         .and_then(|t| t.get(k as usize).copied())

@@ -5,26 +5,13 @@
 use crate::{figures, io_err, make_dir};
 use poiseuille::custom_constants::{BODY_FORCE, VISCOSITY};
 use poiseuille::{exact_velocity, Case, Channel, Hooks};
-use sphdem_io::{globals_file, naming, vtk::Vtu};
+use sphdem_io::{globals_file, naming};
 use sphdem_mpi::driver::{run, write_initial, DriverError, SetupArgs};
 use std::path::Path;
 
 /// (y, u) of every particle of output `k` of run `out`.
 fn profile(out: &str, k: u64) -> Result<Vec<(f64, f64)>, DriverError> {
-    let path = naming::output_vtu(out, k, 0);
-    let vtu = Vtu::read(&path)?;
-    let missing = |what: &str| io_err(&path, format!("no {what} array; was it written by sphdem?"));
-    let r = vtu
-        .points
-        .as_ref()
-        .ok_or_else(|| missing("Points"))?
-        .values
-        .to_f64();
-    let v = vtu
-        .point_array("v")
-        .ok_or_else(|| missing("v"))?
-        .values
-        .to_f64();
+    let (r, v) = crate::positions_and_velocities(out, k)?;
     Ok(r.chunks(3)
         .zip(v.chunks(3))
         .map(|(r, v)| (r[1], v[0]))

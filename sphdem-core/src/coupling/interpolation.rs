@@ -65,8 +65,7 @@ pub fn fluid_at_grains<K: Normalised<DVec3>>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::globals::Globals;
-    use crate::halo::{Boundaries, SerialHalo};
+    use crate::halo::Boundaries;
     use crate::kernel::{KernelShape, Wendland};
 
     #[test]
@@ -95,15 +94,8 @@ mod tests {
             ghost: [0; 6],
             dens_drop: [0.0; 3],
         };
-        let mut fluid = ParticleData::new(
-            fluid,
-            2.0,
-            Box::new(SerialHalo::new(bounds.clone())),
-            Globals::default(),
-        );
-        fluid.rebuild().unwrap();
         // one grain inside the fluid, one near its surface, one far above it
-        let grains = [0.25, 0.5, 0.9]
+        let grains: Vec<_> = [0.25, 0.5, 0.9]
             .iter()
             .enumerate()
             .map(|(i, &z)| {
@@ -116,13 +108,7 @@ mod tests {
                 )
             })
             .collect();
-        let mut grains = ParticleData::new(
-            grains,
-            2.1,
-            Box::new(SerialHalo::new(bounds)),
-            Globals::default(),
-        );
-        grains.rebuild().unwrap();
+        let (fluid, grains) = super::super::test_scene(fluid, grains, bounds, 0.0);
         let mut lists = CrossLists::default();
         lists.build(&grains, &fluid, Wendland::SUPPORT * 1.3 * dx);
         let porosity = vec![0.8; fluid.all().len()];

@@ -14,3 +14,29 @@ pub mod interpolation;
 pub mod porosity;
 pub mod reaction;
 pub mod terminal;
+
+/// The containers of the coupling tests: fluid particles and grains in one box, rebuilt, the
+/// grains' ghosts `grain_margin` deep.
+#[cfg(test)]
+pub(crate) fn test_scene(
+    fluid: Vec<crate::particle::Particle<glam::DVec3>>,
+    grains: Vec<crate::dem::particle::DemParticle>,
+    bounds: crate::halo::Boundaries<glam::DVec3>,
+    grain_margin: f64,
+) -> (
+    crate::data::ParticleData<glam::DVec3>,
+    crate::data::ParticleData<glam::DVec3, crate::dem::particle::DemParticle>,
+) {
+    use crate::data::ParticleData;
+    use crate::dem::particle::DemParticle;
+    use crate::globals::Globals;
+    use crate::halo::SerialHalo;
+    let fluid_halo = Box::new(SerialHalo::new(bounds.clone()));
+    let mut fluid = ParticleData::new(fluid, 2.0, fluid_halo, Globals::default());
+    let grain_halo = Box::new(SerialHalo::<_, DemParticle>::new(bounds));
+    let mut grains = ParticleData::new(grains, 2.1, grain_halo, Globals::default());
+    grains.set_ghost_margin(grain_margin);
+    fluid.rebuild().unwrap();
+    grains.rebuild().unwrap();
+    (fluid, grains)
+}

@@ -47,8 +47,7 @@ pub fn porosity<K: Normalised<DVec3>>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::globals::Globals;
-    use crate::halo::{Boundaries, SerialHalo};
+    use crate::halo::Boundaries;
     use crate::kernel::{KernelShape, Wendland};
 
     /// A periodic cube of side `l` with `n`³ points on a lattice, offset by half a spacing
@@ -91,22 +90,8 @@ mod tests {
             .enumerate()
             .map(|(i, r)| DemParticle::sphere(i as u64, r, DVec3::ZERO, radius, 2500.0))
             .collect();
-        let mut fluid = ParticleData::new(
-            fluid,
-            2.0,
-            Box::new(SerialHalo::new(periodic(l))),
-            Globals::default(),
-        );
-        let mut grains = ParticleData::new(
-            grains,
-            2.1,
-            Box::new(SerialHalo::new(periodic(l))),
-            Globals::default(),
-        );
         let reach = Wendland::SUPPORT * h_c;
-        grains.set_ghost_margin(reach);
-        fluid.rebuild().unwrap();
-        grains.rebuild().unwrap();
+        let (fluid, grains) = super::super::test_scene(fluid, grains, periodic(l), reach);
         let mut lists = CrossLists::default();
         lists.build(&fluid, &grains, reach);
         (fluid, grains, lists)

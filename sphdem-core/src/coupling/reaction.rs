@@ -65,8 +65,7 @@ pub fn reaction<K: Normalised<DVec3>>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::globals::Globals;
-    use crate::halo::{Boundaries, SerialHalo};
+    use crate::halo::Boundaries;
     use crate::kernel::{KernelShape, Wendland};
     use crate::random::unit_deviate;
 
@@ -102,13 +101,6 @@ mod tests {
             ghost: [0; 6],
             dens_drop: [0.0; 3],
         };
-        let mut fluid = ParticleData::new(
-            fluid,
-            2.0,
-            Box::new(SerialHalo::new(bounds.clone())),
-            Globals::default(),
-        );
-        fluid.rebuild().unwrap();
         let grains: Vec<_> = (0..40u64)
             .map(|j| {
                 let r = DVec3::new(
@@ -119,13 +111,7 @@ mod tests {
                 DemParticle::sphere(j, DVec3::splat(0.5) + 0.35 * r, DVec3::ZERO, 0.005, 2500.0)
             })
             .collect();
-        let mut grains = ParticleData::new(
-            grains,
-            2.1,
-            Box::new(SerialHalo::new(bounds)),
-            Globals::default(),
-        );
-        grains.rebuild().unwrap();
+        let (fluid, grains) = super::super::test_scene(fluid, grains, bounds, 0.0);
         let h_c = 0.12;
         let reach = Wendland::SUPPORT * h_c;
         let (mut to_fluid, mut to_grains) = (CrossLists::default(), CrossLists::default());
