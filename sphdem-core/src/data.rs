@@ -313,6 +313,16 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         self.globals.timers.halo += t0.elapsed().as_secs_f64();
     }
 
+    /// Refresh the ghost entries of `values` (one per particle, in the order of
+    /// [`ParticleData::all`]) from their owners' entries through the halo: for a value a stage
+    /// keeps beside the particles.
+    pub fn sync_carried(&mut self, values: &mut [crate::halo::Carried<V>]) {
+        assert_eq!(values.len(), self.particles.len(), "one value per particle");
+        let t0 = Instant::now();
+        self.halo.sync_carried(values);
+        self.globals.timers.halo += t0.elapsed().as_secs_f64();
+    }
+
     /// The positions of the local particles at the last rebuild.
     pub fn built_positions(&self) -> &[V] {
         &self.r_build

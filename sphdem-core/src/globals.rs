@@ -29,6 +29,9 @@ pub struct Globals {
     pub dt: f64,
     /// Number of the last output written (DDDDD of the file names).
     pub out_step: u64,
+    /// With `LIQ_DEM`: the number of fluid particles (over all ranks) whose porosity was held
+    /// at the floor at the last coupling evaluation.
+    pub porosity_clamped: u64,
     /// Nine free values for the user, written to the Globals file (the seed's `custom[9]`).
     pub custom: [f64; 9],
     /// Wall-clock timers.

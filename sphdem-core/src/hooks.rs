@@ -6,7 +6,7 @@ use crate::vector::Vector;
 
 /// Code a project inserts into the step (the seed's `CcustomSimBase`). Every method does nothing by
 /// default. The order within a step is before_start, drift, before_middle, forces, after_forces,
-/// kick, before_end, end, after_end (original-behaviour.md section 2.6;
+/// (timestep_limit), kick, before_end, end, after_end (original-behaviour.md section 2.6;
 /// [`crate::integrator::Simulation::step`]). The time is `data.globals.time`. A hook that changes
 /// owners' fields leaves the ghosts stale until the next refresh, which the next stage does;
 /// [`ParticleData::sync_ghosts`] refreshes them at once.
@@ -25,6 +25,12 @@ pub trait CustomSim<V: Vector> {
     /// added to `f` here act on this kick (body and coupling forces belong here) but do not
     /// enter this step's timestep limit.
     fn after_forces(&mut self, _data: &mut ParticleData<V>) {}
+    /// A limit of this hook's own on the next timestep δ1 (e.g. the coupling's τ_p/5), asked
+    /// after [`CustomSim::after_forces`]; the step takes the smallest over the ranks of this and
+    /// the fluid's limits. None by default.
+    fn timestep_limit(&self) -> f64 {
+        f64::INFINITY
+    }
     /// After the kick, before the second half drift: v is the new velocity, `globals.dt` the new
     /// timestep δ1; ghosts carry the old velocities.
     fn before_end(&mut self, _data: &mut ParticleData<V>) {}

@@ -153,7 +153,7 @@ impl<S: Scheme> Simulation<S> {
         hooks.before_middle(&mut self.data);
         let dt_force = self.forces()?;
         hooks.after_forces(&mut self.data);
-        self.kick(dt_force);
+        self.kick(dt_force.min(hooks.timestep_limit()));
         hooks.before_end(&mut self.data);
         self.end()?;
         hooks.after_end(&mut self.data);
@@ -200,8 +200,8 @@ impl<S: Scheme> Simulation<S> {
         Ok(dt_force)
     }
 
-    /// The kick stage: the new timestep (agreed on all ranks) and the kick with the midpoint
-    /// accelerations.
+    /// The kick stage: the new timestep (agreed on all ranks; `dt_force` is this rank's limit)
+    /// and the kick with the midpoint accelerations.
     fn kick(&mut self, dt_force: f64) {
         let t0 = Instant::now();
         let g = &self.data.globals;
@@ -272,8 +272,14 @@ impl<S: Scheme> Simulation<S> {
     fn compute_forces(&mut self) -> f64 {
         let p = &self.params;
         let (prb, refd, gamma) = (p.prb, p.refd, Exponent::new(p.gamma));
-        self.data
-            .for_each_all(|q| q.press = tait_pressure(q.dens, prb, refd, gamma));
+        self.data.for_each_all(|q| {
+            let intrinsic = if S::LIQ_DEM {
+                q.dens / q.porosity
+            } else {
+                q.dens
+            };
+            q.press = tait_pressure(intrinsic, prb, refd, gamma)
+        });
         let mut states = std::mem::take(&mut self.force_states);
         self.data.pack(&mut states, ForceState::of);
         self.hold_near_lists(&states);

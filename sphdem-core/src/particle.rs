@@ -46,14 +46,14 @@ impl Kind {
 
 /// One particle. Accelerations are stored per unit mass: `f` is the total, and `fp` (pressure),
 /// `fv` (viscous), `fb` (boundary) and `ff` (body / user) are its parts.
-#[derive(Copy, Clone, Debug, Default, PartialEq)]
+#[derive(Copy, Clone, Debug, PartialEq)]
 #[repr(C)]
 pub struct Particle<V: Vector> {
     /// Position.
     pub r: V,
     /// Advection velocity v̂ (moves the particle; prescribed wall velocity for boundaries).
     pub vhat: V,
-    /// Density ρ.
+    /// Density ρ (with `LIQ_DEM`, the superficial density ρ̂ = ερ).
     pub dens: f64,
     /// Mass m.
     pub mass: f64,
@@ -83,6 +83,35 @@ pub struct Particle<V: Vector> {
     pub press: f64,
     /// A free scalar for users (the Taylor–Green project writes the exact pressure here).
     pub colour: f64,
+    /// The porosity ε, the fluid's volume fraction (1 without DEM grains; with `LIQ_DEM`, from
+    /// the grains around the particle, [`crate::coupling::porosity`]).
+    pub porosity: f64,
+}
+
+impl<V: Vector> Default for Particle<V> {
+    /// A particle with every field zero, of kind `Sph`, in clear fluid (ε = 1).
+    fn default() -> Self {
+        Particle {
+            r: V::ZERO,
+            vhat: V::ZERO,
+            dens: 0.0,
+            mass: 0.0,
+            h: 0.0,
+            iam: Kind::Sph,
+            tag: 0,
+            v: V::ZERO,
+            v0: V::ZERO,
+            f: V::ZERO,
+            fp: V::ZERO,
+            fv: V::ZERO,
+            fb: V::ZERO,
+            ff: V::ZERO,
+            dddt: 0.0,
+            press: 0.0,
+            colour: 0.0,
+            porosity: 1.0,
+        }
+    }
 }
 
 impl<V: Vector> Particle<V> {
@@ -124,6 +153,7 @@ declare_fields! {
         dddt: Plain,
         press: Plain,
         colour: Plain,
+        porosity: Plain,
     }
 }
 

@@ -21,6 +21,11 @@ pub trait Scheme: Send + Sync + 'static {
     /// Fickian particle shifting after each step (`PARTICLE_SHIFTING`, strength `SHIFTING`
     /// of [`crate::params::Params`]); see [`crate::sph::shifting`].
     const PARTICLE_SHIFTING: bool = false;
+    /// `LIQ_DEM`: the fluid in superficial-density form (seed section 6.2.2; Robinson et al.
+    /// 2014, `coupling-and-dem.md` §1.1): `dens` holds ρ̂ = ερ, whose continuity and momentum
+    /// equations are the plain SPH ones, and the pressure comes from the intrinsic density
+    /// ρ = ρ̂/ε, with ε each particle's `porosity`.
+    const LIQ_DEM: bool = false;
     /// TIME_OVERIDE / START_TIME: the time a run starts from, instead of the restart's.
     const TIME_OVERIDE: Option<f64> = None;
     /// NSTEP_OVERIDE / START_NSTEP: the step number a run starts from, instead of the restart's.

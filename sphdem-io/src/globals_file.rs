@@ -9,7 +9,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// The column names, in order.
-pub const COLUMNS: [&str; 30] = [
+pub const COLUMNS: [&str; 31] = [
     "outstep",
     "time",
     "step",
@@ -31,6 +31,7 @@ pub const COLUMNS: [&str; 30] = [
     "wt_continuity",
     "wt_io",
     "wt_halo",
+    "porosity_clamped",
     "custom0",
     "custom1",
     "custom2",
@@ -86,6 +87,7 @@ impl GlobalsFile {
             t.continuity,
             t.io,
             t.halo,
+            g.porosity_clamped as f64,
         ];
         values.extend_from_slice(&g.custom);
         let mut line: String = values

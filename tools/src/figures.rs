@@ -279,6 +279,25 @@ pub fn poiseuille(
     single(path, title, &chart)
 }
 
+/// `validate sediment`: the grain's settling speed against the analytic transient
+/// (`samples`: time after release, measured and analytic speed).
+pub fn sediment(path: &Path, title: &str, samples: &[(f64, f64, f64)]) -> Result<(), DriverError> {
+    let ms = |v: f64| 1e3 * v;
+    let measured = samples.iter().map(|s| (ms(s.0), ms(s.1))).collect();
+    let analytic = samples.iter().map(|s| (ms(s.0), ms(s.2))).collect();
+    let curves = vec![
+        Curve::new("analytic", analytic, RGBColor(0, 0, 0), Mark::Dashed),
+        Curve::new("sphdem grain", measured, PALETTE[0], Mark::LineDots),
+    ];
+    let chart = LineChart::fitted(
+        "time after release (ms)",
+        "settling velocity (mm/s)",
+        (false, false),
+        curves,
+    );
+    single(path, title, &chart)
+}
+
 /// One bounce of `validate dem_bounce`.
 pub struct Bounce {
     /// Apex gap after the bounce: measured, reference (gravity in contact), rigid e^(2n) h0.

@@ -20,6 +20,7 @@ mod inspect;
 mod plot;
 mod poiseuille;
 mod scale;
+mod sedimentation;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use sphdem_io::{globals_file, naming};
@@ -61,6 +62,9 @@ enum CaseName {
     /// 28 224 frictional grains settling onto a floor (projects/dem_settling; bench)
     #[value(name = "dem_settling")]
     DemSettling,
+    /// One grain settling in a column of fluid, coupled (projects/sediment; validate)
+    #[value(name = "sediment")]
+    Sediment,
 }
 
 /// Codes `compare` can run.
@@ -77,16 +81,24 @@ enum Command {
     Validate {
         /// The case
         case: CaseName,
-        /// Particles per side
-        #[arg(long, default_value_t = 50)]
-        nx: usize,
+        /// Particles per side (taylor_green: default 50; sediment: fluid particles across the
+        /// column, default 10)
+        #[arg(long)]
+        nx: Option<usize>,
         /// Directory for the run's files and the plot
         #[arg(long, default_value = "validation")]
         dir: PathBuf,
-        /// Largest acceptable relative error of max|v| at the end (Taylor–Green); of u, relative
-        /// to u_max, at the end (Poiseuille)
-        #[arg(long, default_value_t = 0.02)]
-        bound: f64,
+        /// Largest acceptable relative error of max|v| at the end (Taylor–Green, default 0.02);
+        /// of u, relative to u_max, at the end (Poiseuille, 0.02); of the terminal velocity
+        /// (sediment, 0.01)
+        #[arg(long)]
+        bound: Option<f64>,
+        /// The fluid (sediment; default water)
+        #[arg(long, value_enum)]
+        fluid: Option<::sediment::FluidName>,
+        /// Drag law and coupling (sediment)
+        #[arg(long, value_enum, default_value = "di-felice")]
+        model: sedimentation::Model,
         /// Coefficient of restitution (dem_bounce; default 0.5; dem_impacts: of the wall impacts,
         /// default 1)
         #[arg(long)]
@@ -620,9 +632,20 @@ fn main() {
             bound,
             restitution,
             friction,
+            fluid,
+            model,
         } => match case {
-            CaseName::TaylorGreen => validate(*nx, dir, *bound),
-            CaseName::Poiseuille => poiseuille::validate(&dir.join("poiseuille"), *bound),
+            CaseName::TaylorGreen => validate(nx.unwrap_or(50), dir, bound.unwrap_or(0.02)),
+            CaseName::Poiseuille => {
+                poiseuille::validate(&dir.join("poiseuille"), bound.unwrap_or(0.02))
+            }
+            CaseName::Sediment => sedimentation::validate(
+                nx.unwrap_or(::sediment::custom_constants::NX),
+                fluid.unwrap_or(::sediment::FluidName::Water),
+                *model,
+                dir,
+                bound.unwrap_or(0.01),
+            ),
             CaseName::DemBounce => {
                 dem::validate_bounce(restitution.unwrap_or(0.5), &dir.join("dem_bounce"))
             }
@@ -651,13 +674,14 @@ fn main() {
                 dem::bench_settling(*maxtime, *layers, &dir.join("dem_settling"))
             }
             CaseName::TaylorGreen => bench(nx, *hfac, dir),
-            CaseName::Poiseuille | CaseName::DemBounce | CaseName::DemImpacts => {
-                Err(DriverError::Usage(format!(
-                    "{} is a validation case: use `sphdem validate {}`",
-                    case.name(),
-                    case.name()
-                )))
-            }
+            CaseName::Poiseuille
+            | CaseName::DemBounce
+            | CaseName::DemImpacts
+            | CaseName::Sediment => Err(DriverError::Usage(format!(
+                "{} is a validation case: use `sphdem validate {}`",
+                case.name(),
+                case.name()
+            ))),
         },
         Command::Scale { case, .. } | Command::Stress { case, .. }
             if !matches!(case, CaseName::TaylorGreen) =>

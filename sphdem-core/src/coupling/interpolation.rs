@@ -3,9 +3,12 @@
 //!
 //! S_j = Σ_b (m_b/ρ_b) W(r_jb, h_b), u_j = Σ_b (m_b/ρ_b) u_b W(r_jb, h_b) / S_j,
 //!
-//! and likewise ε_j from the fluid particles' porosities. A grain whose Shepard sum S_j is
-//! below one half lies outside the fluid (above the free surface, or in a gap): it is not
-//! coupled.
+//! and likewise ε_j from the fluid particles' porosities, and the stress divergence
+//! (−∇P + ∇·τ)_j = Σ_b m_b (a_p,b + a_v,b) W(r_jb, h_b) / S_j from their pressure and viscous
+//! accelerations (−∇P + ∇·τ = ρ a at each fluid particle, with ρ the density it carries:
+//! the superficial density with `LIQ_DEM`), the "density-weighted SPH pressure and viscous
+//! accelerations" of the original (§1.1). A grain whose Shepard sum S_j is below one half lies
+//! outside the fluid (above the free surface, or in a gap): it is not coupled.
 
 use crate::cross::CrossLists;
 use crate::data::ParticleData;
@@ -24,39 +27,37 @@ pub struct FluidAtGrain {
     pub velocity: DVec3,
     /// The interpolated porosity ε_j.
     pub porosity: f64,
+    /// The interpolated stress divergence (−∇P + ∇·τ)_j (N/m³).
+    pub stress: DVec3,
     /// The Shepard sum S_j (≈ 1 inside the fluid).
     pub shepard: f64,
 }
 
 /// The fluid at every local grain of `grains` (in `out`, in the order of `grains.locals()`;
 /// `None` for a grain outside the fluid, S_j < [`MIN_SHEPARD`]), from the fluid particles of
-/// `fluid` (owned and ghosts) in `lists` (built from `grains` into `fluid` with radius
-/// `K::SUPPORT`·h_max), with `porosity[b]` the porosity of fluid particle b in the order of
-/// `fluid.all()`, ghosts included ([`crate::coupling::porosity::porosity`] gives the owned
-/// particles'; the ghosts' come from their owners).
+/// `fluid` (owned and ghosts, in step with their owners: porosities, pressure and viscous
+/// accelerations) in `lists` (built from `grains` into `fluid` with radius at least
+/// `K::SUPPORT`·h_max).
 pub fn fluid_at_grains<K: Normalised<DVec3>>(
     grains: &ParticleData<DVec3, DemParticle>,
     fluid: &ParticleData<DVec3, Particle<DVec3>>,
     lists: &CrossLists<DVec3>,
-    porosity: &[f64],
     out: &mut Vec<Option<FluidAtGrain>>,
 ) {
-    assert_eq!(
-        porosity.len(),
-        fluid.all().len(),
-        "one porosity per fluid particle"
-    );
     grains.gather_cross(fluid, lists, out, |_, _, near| {
-        let (mut s, mut u, mut eps) = (0.0, DVec3::ZERO, 0.0);
+        let (mut s, mut u, mut eps, mut stress) = (0.0, DVec3::ZERO, 0.0, DVec3::ZERO);
         for n in near {
-            let w = n.p.mass / n.p.dens * K::w(n.r, n.p.h);
-            s += w;
-            u += n.p.v * w;
-            eps += porosity[n.index] * w;
+            let w = K::w(n.r, n.p.h);
+            let vw = n.p.mass / n.p.dens * w;
+            s += vw;
+            u += n.p.v * vw;
+            eps += n.p.porosity * vw;
+            stress += (n.p.fp + n.p.fv) * (n.p.mass * w);
         }
         (s >= MIN_SHEPARD).then(|| FluidAtGrain {
             velocity: u / s,
             porosity: eps / s,
+            stress: stress / s,
             shepard: s,
         })
     });
@@ -77,14 +78,18 @@ mod tests {
         let fluid: Vec<_> = (0..n * n * 5)
             .map(|i| {
                 let r = DVec3::new((i % n) as f64, ((i / n) % n) as f64, (i / (n * n)) as f64);
-                Particle::sph(
+                let mut p = Particle::sph(
                     i as u64,
                     (r + 0.5) * dx,
                     u,
                     1000.0,
                     1000.0 * dx * dx * dx,
                     1.3 * dx,
-                )
+                );
+                // porosity 0.8, and a pressure gradient that holds the fluid against gravity
+                p.porosity = 0.8;
+                p.fp = DVec3::new(0.0, 0.0, 9.81);
+                p
             })
             .collect();
         let bounds = Boundaries {
@@ -111,12 +116,16 @@ mod tests {
         let (fluid, grains) = super::super::test_scene(fluid, grains, bounds, 0.0);
         let mut lists = CrossLists::default();
         lists.build(&grains, &fluid, Wendland::SUPPORT * 1.3 * dx);
-        let porosity = vec![0.8; fluid.all().len()];
         let mut out = Vec::new();
-        fluid_at_grains::<Wendland>(&grains, &fluid, &lists, &porosity, &mut out);
+        fluid_at_grains::<Wendland>(&grains, &fluid, &lists, &mut out);
         let inside = out[0].expect("the grain inside the fluid is coupled");
         assert!((inside.velocity - u).length() < 1e-14, "{inside:?}");
         assert!((inside.porosity - 0.8).abs() < 1e-14);
+        // −∇P = ρ a_p = 1000 · 9.81 N/m³ upwards (the hydrostatic gradient)
+        assert!(
+            (inside.stress - DVec3::new(0.0, 0.0, 9810.0)).length() < 1e-9,
+            "{inside:?}"
+        );
         assert!((inside.shepard - 1.0).abs() < 0.02, "{inside:?}");
         // at the surface the sum is about one half, and what is seen is still the fluid's
         if let Some(surface) = out[1] {

@@ -6,13 +6,16 @@
 //! This module holds the pieces of the model: the coupling constants and their checks (with the
 //! coupling time-step limit), the drag laws and the terminal velocities they give (which the
 //! validation cases compare against), the porosity of the fluid from the grains, the fluid
-//! seen by each grain, and the grains' reaction on the fluid.
+//! seen by each grain, and the grains' reaction on the fluid; and the stage that puts them into
+//! the fluid's step with the grains sub-stepped inside it ([`stage::Coupling`]).
 
 pub mod constants;
 pub mod drag;
 pub mod interpolation;
 pub mod porosity;
 pub mod reaction;
+pub mod scheme;
+pub mod stage;
 pub mod terminal;
 
 /// The containers of the coupling tests: fluid particles and grains in one box, rebuilt, the

@@ -12,6 +12,7 @@
 use crate::cross::CrossLists;
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
+use crate::halo::Carried;
 use crate::kernel::Normalised;
 use crate::particle::Particle;
 use glam::DVec3;
@@ -33,29 +34,31 @@ pub fn coupling_shepard<K: Normalised<DVec3>>(
 
 /// The reaction acceleration a_a = −(1/ρ_a) Σ_j f_j W(r_aj, h_c)/S_j at every local fluid
 /// particle (in `out`), over the grains in `lists` (built from `fluid` into `grains` with radius
-/// `K::SUPPORT`·h_c), with `force[j]` and `shepard[j]` the coupling force and Shepard sum of
-/// grain j in the order of `grains.all()`, ghosts included (a grain with S_j = 0 sees no fluid
-/// and gives nothing back).
+/// `K::SUPPORT`·h_c), with `coupling[j]` the coupling force f_j (`vector`) and Shepard sum S_j
+/// (`scalar`) of grain j in the order of `grains.all()`, ghosts included (a grain with S_j = 0
+/// sees no fluid and gives nothing back).
 pub fn reaction<K: Normalised<DVec3>>(
     fluid: &ParticleData<DVec3, Particle<DVec3>>,
     grains: &ParticleData<DVec3, DemParticle>,
     lists: &CrossLists<DVec3>,
-    force: &[DVec3],
-    shepard: &[f64],
+    coupling: &[Carried<DVec3>],
     h_c: f64,
     out: &mut Vec<DVec3>,
 ) {
-    let n = grains.all().len();
-    assert!(
-        force.len() == n && shepard.len() == n,
+    assert_eq!(
+        coupling.len(),
+        grains.all().len(),
         "one force and Shepard sum per grain"
     );
     fluid.gather_cross(grains, lists, out, |_, a, near| {
         let mut sum = DVec3::ZERO;
         for g in near {
-            let s = shepard[g.index];
+            let Carried {
+                vector: f,
+                scalar: s,
+            } = coupling[g.index];
             if s > 0.0 {
-                sum += force[g.index] * (K::w(g.r, h_c) / s);
+                sum += f * (K::w(g.r, h_c) / s);
             }
         }
         -sum / a.dens
@@ -131,10 +134,13 @@ mod tests {
                 DVec3::new(unit_deviate(k), unit_deviate(k + 1), unit_deviate(k + 2)) * 1e-6
             })
             .collect();
+        let coupling: Vec<Carried<DVec3>> = force
+            .iter()
+            .zip(&shepard)
+            .map(|(&vector, &scalar)| Carried { vector, scalar })
+            .collect();
         let mut accel = Vec::new();
-        reaction::<Wendland>(
-            &fluid, &grains, &to_grains, &force, &shepard, h_c, &mut accel,
-        );
+        reaction::<Wendland>(&fluid, &grains, &to_grains, &coupling, h_c, &mut accel);
         let lost: DVec3 = fluid
             .locals()
             .iter()

@@ -2,7 +2,8 @@
 //! §2.1–2.2): what a grain, or a rigid porous block of grains, settles at under gravity g in a
 //! fluid at rest, given its diameter d and density ρ_p.
 
-use super::drag::{DiFelice, Fluid};
+use super::drag::{sphere_volume, DiFelice, DragLaw, Fluid};
+use glam::DVec3;
 
 /// The Stokes relaxation time τ_p = ρ_p d²/(18 μ) of a grain.
 pub fn stokes_relaxation_time(fluid: &Fluid, d: f64, density: f64) -> f64 {
@@ -41,6 +42,36 @@ pub fn di_felice_settling_velocity(fluid: &Fluid, d: f64, density: f64, g: f64, 
         }
     }
     (0.5 * (lo + hi)).exp() * fluid.kinematic_viscosity() / d
+}
+
+/// The settling speed of a single grain released from rest in still fluid at time `t`, with
+/// drag law `law` (at ε = 1): the solution of m dv/dt = (ρ_p − ρ_f) V g − f_d(v) by fourth-order
+/// Runge–Kutta in 2000 steps (the transient of the authors' `integrateVel.py`). Positive
+/// downwards.
+pub fn settling_transient(
+    law: &impl DragLaw,
+    fluid: &Fluid,
+    d: f64,
+    density: f64,
+    g: f64,
+    t: f64,
+) -> f64 {
+    let volume = sphere_volume(d);
+    let mass = density * volume;
+    let weight = (density - fluid.density) * volume * g;
+    // the drag on a grain sinking at v: the slip of still fluid is −v (upwards)
+    let accel = |v: f64| (weight - law.force(fluid, d, 1.0, DVec3::new(0.0, 0.0, v)).z) / mass;
+    let n = 2000;
+    let h = t / n as f64;
+    let mut v = 0.0;
+    for _ in 0..n {
+        let k1 = accel(v);
+        let k2 = accel(v + 0.5 * h * k1);
+        let k3 = accel(v + 0.5 * h * k2);
+        let k4 = accel(v + h * k3);
+        v += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    v
 }
 
 #[cfg(test)]
@@ -120,5 +151,24 @@ mod tests {
                 2e-3,
             );
         }
+    }
+
+    #[test]
+    fn the_transient_is_stokes_and_ends_at_the_terminal_velocity() {
+        use crate::coupling::drag::Stokes;
+        // Stokes: v(t) = v_t (1 − e^(−t/τ_p)) exactly
+        let (vt, tau) = (
+            stokes_terminal_velocity(&WATER, D, RHO_P, G),
+            stokes_relaxation_time(&WATER, D, RHO_P),
+        );
+        for t in [0.3 * tau, tau, 3.0 * tau] {
+            let v = settling_transient(&Stokes, &WATER, D, RHO_P, G, t);
+            let exact = vt * (1.0 - (-t / tau).exp());
+            assert!((v / exact - 1.0).abs() < 1e-9, "{v} against {exact}");
+        }
+        // Di Felice: it ends at the settling velocity of the force balance
+        let v = settling_transient(&DiFelice, &WATER, D, RHO_P, G, 20.0 * tau);
+        let vt = di_felice_settling_velocity(&WATER, D, RHO_P, G, 1.0);
+        assert!((v / vt - 1.0).abs() < 1e-6, "{v} against {vt}");
     }
 }

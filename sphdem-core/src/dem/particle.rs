@@ -49,6 +49,9 @@ pub struct DemParticle {
     pub inertia: f64,
     /// Number of bodies (grains and walls) touching it at the last contact evaluation.
     pub contacts: f64,
+    /// Acceleration from the fluid, F/m (drag, pressure gradient and viscous stress; zero
+    /// without `LIQ_DEM`), held over a fluid step.
+    pub fluid: DVec3,
     /// Tags of the bodies of the tangential springs (`NO_CONTACT` for a free slot).
     pub touching: [u64; MAX_CONTACTS],
     /// The tangential springs s (Cundall–Strack), one per touching body.
@@ -69,6 +72,7 @@ impl Default for DemParticle {
             mass: 0.0,
             inertia: 0.0,
             contacts: 0.0,
+            fluid: DVec3::ZERO,
             touching: [NO_CONTACT; MAX_CONTACTS],
             springs: [DVec3::ZERO; MAX_CONTACTS],
         }
@@ -116,6 +120,7 @@ declare_fields! {
         mass: Plain,
         inertia: Plain,
         contacts: Plain,
+        fluid: Displacement,
         touching: Plain,
         springs: Displacement,
     }

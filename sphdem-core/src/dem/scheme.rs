@@ -22,4 +22,8 @@ pub trait DemScheme: Send + Sync + 'static {
     /// `DEM_BLOCK`: every grain moves with the mean acceleration of all, as one rigid block
     /// that does not rotate.
     const DEM_BLOCK: bool = false;
+    /// `LIQ_DEM`: the grains feel the fluid, through the acceleration `fluid` of each grain,
+    /// which the coupling sets once per fluid step and every DEM sub-step within it adds to both
+    /// half kicks ([`crate::coupling::stage`]).
+    const COUPLED: bool = false;
 }

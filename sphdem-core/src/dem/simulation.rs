@@ -111,6 +111,9 @@ struct Working {
     /// next one writes (the two swap after each evaluation, so no history is ever copied).
     history: Vec<History>,
     next: Vec<History>,
+    /// With `COUPLED`, each owned grain's acceleration from the fluid (the mean over the block
+    /// with `DEM_BLOCK`); empty otherwise.
+    fluid: Vec<DVec3>,
 }
 
 /// What a grain's contacts read of the other body: its position, radius, mass and tag, and its
@@ -500,6 +503,14 @@ impl<S: DemScheme> DemSimulation<S> {
         w.next.clear();
         w.next.resize(locals.len(), History::EMPTY);
         w.predicted.resize(all.len(), Predicted::default());
+        if S::COUPLED {
+            w.fluid.clear();
+            w.fluid.par_extend(locals.par_iter().map(|g| g.fluid));
+            if S::DEM_BLOCK {
+                let mean = block_mean(self.data.halo(), w.fluid.iter().copied().zip(&w.bodies));
+                w.fluid.iter_mut().for_each(|a| *a = mean);
+            }
+        }
     }
 
     /// Write the working state back into the grains (ghosts included).
@@ -605,6 +616,7 @@ impl<S: DemScheme> DemSimulation<S> {
         let built = self.data.built_positions();
         let w = &mut self.work;
         let (motion, bodies) = (&mut w.motion[..n], &w.bodies[..n]);
+        let fluid = &w.fluid;
         let displacement = |m: &DemMotion, r0: Option<&DVec3>| -> f64 {
             let d2 = r0.map_or(f64::INFINITY, |r0| (m.r - *r0).length_squared());
             if d2.is_nan() {
@@ -619,7 +631,7 @@ impl<S: DemScheme> DemSimulation<S> {
             .enumerate()
             .map(|(i, (m, (b, p)))| {
                 if !S::FIXED_DEM && b.iam == Kind::Dem {
-                    m.v += m.f * half;
+                    m.v += (m.f + fluid_acceleration::<S>(fluid, i)) * half;
                     m.omega += m.torque * half;
                     m.r += m.v * dt;
                 }
@@ -635,10 +647,12 @@ impl<S: DemScheme> DemSimulation<S> {
         let half = 0.5 * dt;
         let n = self.work.contacts.len();
         let (motion, bodies) = (&mut self.work.motion[..n], &self.work.bodies[..n]);
+        let fluid = &self.work.fluid;
         motion
             .par_iter_mut()
             .zip(bodies.par_iter())
-            .map(|(m, b)| second_half_kick::<S>(m, b, half))
+            .enumerate()
+            .map(|(i, (m, b))| second_half_kick::<S>(m, b, fluid_acceleration::<S>(fluid, i), half))
             .reduce(|| true, |a, b| a && b)
     }
 
@@ -651,7 +665,7 @@ impl<S: DemScheme> DemSimulation<S> {
         let half = 0.5 * dt;
         let w = &mut self.work;
         let (walls, gravity, data) = (&self.walls, p.gravity, &self.data);
-        let (predicted, bodies) = (&w.predicted, &w.bodies);
+        let (predicted, bodies, fluid) = (&w.predicted, &w.bodies, &w.fluid);
         let n = w.contacts.len();
         let (overflow, sound) = w.motion[..n]
             .par_iter_mut()
@@ -681,7 +695,13 @@ impl<S: DemScheme> DemSimulation<S> {
                     sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
                 }
                 let overflow = sum.finish::<S>(motion, &bodies[i], gravity).then_some(i);
-                let sound = !kick || second_half_kick::<S>(motion, &bodies[i], half);
+                let sound = !kick
+                    || second_half_kick::<S>(
+                        motion,
+                        &bodies[i],
+                        fluid_acceleration::<S>(fluid, i),
+                        half,
+                    );
                 (overflow, sound)
             })
             .reduce(
@@ -721,19 +741,7 @@ impl<S: DemScheme> DemSimulation<S> {
     fn block_motion(&mut self) {
         let n = self.work.contacts.len();
         let (motion, bodies) = (&mut self.work.motion[..n], &self.work.bodies[..n]);
-        let mut sum = [0.0; 4];
-        for (m, b) in motion
-            .iter()
-            .zip(bodies)
-            .filter(|(_, b)| b.iam == Kind::Dem)
-        {
-            sum[0] += m.f.x * b.mass;
-            sum[1] += m.f.y * b.mass;
-            sum[2] += m.f.z * b.mass;
-            sum[3] += b.mass;
-        }
-        self.data.halo().sum_all(&mut sum);
-        let mean = DVec3::new(sum[0], sum[1], sum[2]) / sum[3];
+        let mean = block_mean(self.data.halo(), motion.iter().map(|m| m.f).zip(bodies));
         for (m, _) in motion
             .iter_mut()
             .zip(bodies)
@@ -745,12 +753,40 @@ impl<S: DemScheme> DemSimulation<S> {
     }
 }
 
-/// The second half kick of one grain (a moving one: v ← v + (Δt/2) a, ω ← ω + (Δt/2) α,
-/// `half` = Δt/2). Returns true if its motion is finite.
+/// The mass-weighted mean of the accelerations of the moving grains among `grains` (each with
+/// its body), summed over the ranks: the acceleration of a rigid block.
+fn block_mean<'a>(
+    halo: &dyn Halo<DVec3, DemParticle>,
+    grains: impl Iterator<Item = (DVec3, &'a Body)>,
+) -> DVec3 {
+    let mut sum = [0.0; 4];
+    for (a, b) in grains.filter(|(_, b)| b.iam == Kind::Dem) {
+        sum[0] += a.x * b.mass;
+        sum[1] += a.y * b.mass;
+        sum[2] += a.z * b.mass;
+        sum[3] += b.mass;
+    }
+    halo.sum_all(&mut sum);
+    DVec3::new(sum[0], sum[1], sum[2]) / sum[3]
+}
+
+/// The acceleration from the fluid of owned grain `i` (zero, and nothing read, unless
+/// `COUPLED`).
 #[inline(always)]
-fn second_half_kick<S: DemScheme>(m: &mut DemMotion, b: &Body, half: f64) -> bool {
+fn fluid_acceleration<S: DemScheme>(fluid: &[DVec3], i: usize) -> DVec3 {
+    if S::COUPLED {
+        fluid[i]
+    } else {
+        DVec3::ZERO
+    }
+}
+
+/// The second half kick of one grain (a moving one: v ← v + (Δt/2)(a + a_fluid),
+/// ω ← ω + (Δt/2) α, `half` = Δt/2). Returns true if its motion is finite.
+#[inline(always)]
+fn second_half_kick<S: DemScheme>(m: &mut DemMotion, b: &Body, fluid: DVec3, half: f64) -> bool {
     if !S::FIXED_DEM && b.iam == Kind::Dem {
-        m.v += m.f * half;
+        m.v += (m.f + fluid) * half;
         m.omega += m.torque * half;
     }
     m.r.is_finite() && m.v.is_finite() && m.omega.is_finite() && m.f.is_finite()

@@ -7,7 +7,7 @@
 //! neighbours are reached in NDIM hops without ever being addressed. Ghost updates replay the same
 //! lists in the same order; reverse sums replay them backwards.
 
-use super::{Boundaries, Face, Halo, Transform};
+use super::{Boundaries, Carried, Face, Halo, Transform};
 use crate::error::SimError;
 use crate::fields::Fields;
 use crate::particle::Particle;
@@ -66,6 +66,8 @@ pub struct FaceHalo<V: Vector, T: Transport, P: Species<V> = Particle<V>> {
     packed: Vec<P>,
     ghost_send: Vec<P::Ghost>,
     ghost_recv: Vec<P::Ghost>,
+    carried_send: Vec<Carried<V>>,
+    carried_recv: Vec<Carried<V>>,
 }
 
 impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
@@ -88,6 +90,8 @@ impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
             packed: Vec::new(),
             ghost_send: Vec::new(),
             ghost_recv: Vec::new(),
+            carried_send: Vec::new(),
+            carried_recv: Vec::new(),
         }
     }
 
@@ -155,39 +159,37 @@ impl<G: Copy + Send + Sync> GhostSlots<G> for States<'_, G> {
     }
 }
 
-impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
-    /// Replay the ghost lists of the last `make_ghosts`, link by link in the same order: each
-    /// ghost takes its owner's ghost state mapped through the face (ghosts of ghosts are
-    /// refreshed after the ghosts they copy).
-    fn replay(&mut self, slots: &mut impl GhostSlots<P::Ghost>) {
-        let (mut send, mut arrived) = (
-            std::mem::take(&mut self.ghost_send),
-            std::mem::take(&mut self.ghost_recv),
+/// Replay the ghost lists of the last `make_ghosts` of `links`, link by link in the same order:
+/// each ghost slot takes its owner's state mapped through the face (ghosts of ghosts are
+/// refreshed after the ghosts they copy), with `send` and `arrived` as the buffers.
+fn replay<V: Vector, T: Transport, G: Fields<V>>(
+    transport: &T,
+    links: &[Link<V>],
+    slots: &mut impl GhostSlots<G>,
+    send: &mut Vec<G>,
+    arrived: &mut Vec<G>,
+) {
+    for link in links {
+        send.clear();
+        let owners = &*slots;
+        send.par_extend(
+            link.send
+                .par_iter()
+                .map(|(i, t)| owners.state(*i as usize).transformed(t)),
         );
-        for link in &self.links {
-            send.clear();
-            let owners = &*slots;
-            send.par_extend(
-                link.send
-                    .par_iter()
-                    .map(|(i, t)| owners.state(*i as usize).transformed(t)),
-            );
-            let states = if link.local {
-                &send
-            } else {
-                arrived.clear();
-                self.transport
-                    .swap(link.to, link.from, link.tag, &send, &mut arrived);
-                &arrived
-            };
-            assert_eq!(
-                states.len(),
-                link.recv.len(),
-                "a neighbour's ghost list changed between rebuilds"
-            );
-            slots.set_states(link.recv.clone(), states);
-        }
-        (self.ghost_send, self.ghost_recv) = (send, arrived);
+        let states = if link.local {
+            &*send
+        } else {
+            arrived.clear();
+            transport.swap(link.to, link.from, link.tag, send, arrived);
+            &*arrived
+        };
+        assert_eq!(
+            states.len(),
+            link.recv.len(),
+            "a neighbour's ghost list changed between rebuilds"
+        );
+        slots.set_states(link.recv.clone(), states);
     }
 }
 
@@ -358,11 +360,31 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
     }
 
     fn sync_ghosts(&mut self, particles: &mut [P]) {
-        self.replay(&mut Whole(particles, std::marker::PhantomData));
+        let slots = &mut Whole(particles, std::marker::PhantomData);
+        let (send, recv) = (&mut self.ghost_send, &mut self.ghost_recv);
+        replay(&self.transport, &self.links, slots, send, recv);
     }
 
     fn sync_states(&mut self, states: &mut [P::Ghost]) {
-        self.replay(&mut States(states));
+        let (send, recv) = (&mut self.ghost_send, &mut self.ghost_recv);
+        replay(
+            &self.transport,
+            &self.links,
+            &mut States(states),
+            send,
+            recv,
+        );
+    }
+
+    fn sync_carried(&mut self, values: &mut [Carried<V>]) {
+        let (send, recv) = (&mut self.carried_send, &mut self.carried_recv);
+        replay(
+            &self.transport,
+            &self.links,
+            &mut States(values),
+            send,
+            recv,
+        );
     }
 
     fn reverse_sum(&mut self, particles: &mut [P], add: &(dyn Fn(&mut P, &P) + Sync)) {

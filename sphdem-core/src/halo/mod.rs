@@ -9,10 +9,12 @@
 //! MPI halo is it between ranks. DENS_DROP is a transform applied on the way through
 //! (original-behaviour.md section 2.4).
 
+mod carried;
 mod exchange;
 mod face;
 mod serial;
 
+pub use carried::Carried;
 pub use exchange::{FaceHalo, Transport};
 pub use face::Face;
 pub use serial::{Alone, SerialHalo};
@@ -124,6 +126,10 @@ pub trait Halo<V: Vector, P: Species<V> = Particle<V>>: Send + Sync {
     /// first, then ghosts) from their owners' states, as [`Halo::sync_ghosts`] does for the
     /// particles themselves: for a stage that steps a compact copy of the particles' motion.
     fn sync_states(&mut self, states: &mut [P::Ghost]);
+    /// Refresh the ghost entries of `values` (one per particle, in the particles' order) from
+    /// their owners' entries, as [`Halo::sync_ghosts`] does for the particles: for a value a
+    /// stage keeps beside them ([`Carried`]).
+    fn sync_carried(&mut self, values: &mut [Carried<V>]);
     /// Combine each ghost's contribution back into its owner with `add(owner, ghost)`.
     fn reverse_sum(&mut self, particles: &mut [P], add: &(dyn Fn(&mut P, &P) + Sync));
     /// Global minimum over ranks.

@@ -151,7 +151,7 @@ pub fn run_dem<S: DemScheme>(
 }
 
 /// Read this rank's grains from the restart and build the simulation; collective.
-fn start_dem<S: DemScheme>(
+pub(super) fn start_dem<S: DemScheme>(
     processes: &Processes,
     args: &RunArgs,
     walls: Vec<Wall>,
@@ -236,7 +236,7 @@ fn run_dem_on<S: DemScheme>(
 
 /// The files of output `out`: this rank's `.vtu` (and restart), and on rank 0 the `.pvtu` of
 /// all ranks' pieces and the `.pvd` series.
-fn write_dem_files<S: DemScheme>(
+pub(super) fn write_dem_files<S: DemScheme>(
     sim: &DemSimulation<S>,
     base: &str,
     rank: usize,

@@ -1,5 +1,6 @@
 //! The `setup` and `run` programs of every project.
 
+mod coupled;
 mod dem;
 mod error;
 mod processes;
@@ -8,6 +9,7 @@ mod run;
 mod setup;
 mod threads;
 
+pub use coupled::{grains_base, run_coupled, write_coupled_initial, CouplingSetup};
 pub use dem::{dem_simulation, run_dem, write_dem_initial, DemReport};
 pub use error::{exit_on_error, DriverError};
 use processes::{refuse_multiple_ranks, Processes};

@@ -168,20 +168,27 @@ struct Writer {
 }
 
 impl Writer {
-    /// Write this rank's files of the current output (and rank 0's index files); collective.
+    /// Write this rank's files of the current output (and rank 0's index files, and the
+    /// stepper's own files); collective.
     fn output<S: Scheme>(
         &mut self,
         sim: &mut Simulation<S>,
-        hooks: &(impl CustomSim<S::V> + CustomOutput<S::V>),
+        stepper: &mut impl Stepper<S>,
         restart: bool,
     ) -> Result<(), DriverError> {
         let t0 = Instant::now();
-        let written = self.write_files(sim, hooks, restart);
+        let written = self
+            .write_files(sim, stepper.hooks(), restart)
+            .and_then(|()| {
+                let (base, rank, ranks) = (&self.base, self.rank, self.ranks);
+                stepper.write(sim.globals(), base, rank, ranks, restart)
+            });
         agreed(sim, written)?;
         if restart {
             // A run restarted from this file starts with a full rebuild at these positions;
             // doing the same here keeps the two runs bit-identical.
             sim.data.rebuild()?;
+            stepper.rebuild()?;
         }
         sim.data.globals.timers.io += t0.elapsed().as_secs_f64();
         // rank 0 holds the totals, every other rank its own values
@@ -242,6 +249,46 @@ impl Writer {
     }
 }
 
+/// What `run` steps beside the fluid: the step itself (with the project's hooks), and any
+/// state of its own with its files (the grains of a coupled run).
+pub trait Stepper<S: Scheme> {
+    /// The fluid hooks (filters and `calc_output` of the outputs).
+    type Hooks: CustomSim<S::V> + CustomOutput<S::V>;
+    /// The hooks.
+    fn hooks(&mut self) -> &mut Self::Hooks;
+    /// One step of the fluid (and of what else this stepper holds).
+    fn step(&mut self, sim: &mut Simulation<S>) -> Result<(), SimError>;
+    /// Write this rank's own files of the current output (`globals`: the fluid's; `base`: the
+    /// run's OUT), and the restart with `restart`; collective. Nothing by default.
+    fn write(
+        &mut self,
+        _globals: &Globals,
+        _base: &str,
+        _rank: usize,
+        _ranks: usize,
+        _restart: bool,
+    ) -> Result<(), DriverError> {
+        Ok(())
+    }
+    /// Rebuild its own state after a restart was written, as a run restarted from it would.
+    fn rebuild(&mut self) -> Result<(), SimError> {
+        Ok(())
+    }
+}
+
+/// The fluid alone, with the project's hooks.
+struct FluidOnly<H>(H);
+
+impl<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>> Stepper<S> for FluidOnly<H> {
+    type Hooks = H;
+    fn hooks(&mut self) -> &mut H {
+        &mut self.0
+    }
+    fn step(&mut self, sim: &mut Simulation<S>) -> Result<(), SimError> {
+        sim.step(&mut self.0)
+    }
+}
+
 /// Run the simulation of scheme `S` as `run` does, on every rank of the job, with the project's
 /// hooks made by `make_hooks` from the run's parameters. On several ranks an error is printed here,
 /// once, by the lowest rank that found it (rank 0 for errors every rank found) before any rank
@@ -252,25 +299,34 @@ pub fn run<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     args: &RunArgs,
     make_hooks: impl FnOnce(&sphdem_core::params::Params) -> H,
 ) -> Result<RunReport, DriverError> {
+    run_with::<S, _>(args, |sim, _, _| Ok(FluidOnly(make_hooks(&sim.params))))
+}
+
+/// [`run`] with a [`Stepper`] made by `make` from the fluid simulation as read, the processes
+/// and the split of the box.
+pub(super) fn run_with<S: Scheme, X: Stepper<S>>(
+    args: &RunArgs,
+    make: impl FnOnce(&mut Simulation<S>, &Processes, &[usize]) -> Result<X, DriverError>,
+) -> Result<RunReport, DriverError> {
     // an existing pool (`sphdem --threads`, or an earlier run in this process) is kept; another
     // thread (a test's, say) may end before the process, so it does not join
     if std::thread::current().name() == Some("main") {
         let _ = join_thread_pool(None);
     }
     let processes = Processes::start()?;
-    let result = run_on::<S, H>(&processes, args, make_hooks);
+    let result = run_on::<S, X>(&processes, args, make);
     processes.report("run", result)
 }
 
-fn run_on<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
+fn run_on<S: Scheme, X: Stepper<S>>(
     processes: &Processes,
     args: &RunArgs,
-    make_hooks: impl FnOnce(&sphdem_core::params::Params) -> H,
+    make: impl FnOnce(&mut Simulation<S>, &Processes, &[usize]) -> Result<X, DriverError>,
 ) -> Result<RunReport, DriverError> {
     let rank = processes.rank();
     let (mut sim, split) = start::<S>(args, processes)?;
     let params = sim.params.clone();
-    let hooks = &mut make_hooks(&params);
+    let stepper = &mut make(&mut sim, processes, &split)?;
     let quiet = args.quiet || rank != 0;
 
     let nd = S::V::NDIM;
@@ -297,8 +353,8 @@ fn run_on<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
         globals: agreed(&sim, files.map_err(DriverError::from))?,
         series: Vec::new(),
     };
-    hooks.calc_output(&mut sim.data);
-    writer.output(&mut sim, hooks, false)?;
+    stepper.hooks().calc_output(&mut sim.data);
+    writer.output(&mut sim, stepper, false)?;
 
     let step0 = sim.globals().step;
     let mut progress = Progress::new(sim.globals().time, params.maxtime, step0, quiet);
@@ -314,14 +370,14 @@ fn run_on<S: Scheme, H: CustomSim<S::V> + CustomOutput<S::V>>(
     let due = |k: u64| anchor + k as f64 * interval;
     let tolerance = 1e-12 * params.maxtime;
     while due(sim.globals().out_step) < params.maxtime - tolerance {
-        sim.step(hooks)?;
+        stepper.step(&mut sim)?;
         let g = sim.globals();
         if g.time >= due(g.out_step + 1) - tolerance {
             sim.data.globals.out_step += 1;
-            hooks.calc_output(&mut sim.data);
+            stepper.hooks().calc_output(&mut sim.data);
             let k = sim.globals().out_step;
             let last = due(k) >= params.maxtime - tolerance;
-            writer.output(&mut sim, hooks, k % every == 0 || last)?;
+            writer.output(&mut sim, stepper, k % every == 0 || last)?;
         }
         progress.update(sim.globals().time, sim.globals().step);
     }

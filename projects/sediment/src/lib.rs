@@ -1,0 +1,288 @@
+//! # One grain settling in a column of fluid
+//!
+//! The single-particle sedimentation of Robinson, Ramaioli & Luding (2014, section 4.1;
+//! `coupling-and-dem.md` §2.1): a glass grain (d = 100 µm, ρ_p = 2500 kg/m³) in a column
+//! L × L × 2L (L = 4 mm, periodic in x and y, a no-slip floor) filled 1.5 L deep with one of the
+//! paper's fluids, coupled both ways through the locally averaged Navier–Stokes equations. The
+//! fluid first settles under gravity with the grain held (DAMPTIME = the release time); the
+//! grain is then released from rest and its settling velocity follows
+//!
+//! - Stokes drag: v(t) = v_t (1 − e^(−t/τ_p)), v_t = (ρ_p − ρ_f) g d²/(18 μ), τ_p = ρ_p d²/(18 μ);
+//! - Di Felice drag: the solution of m dv/dt = (ρ_p − ρ_f) V g − f_d(v), which ends at the v_t of
+//!   C_d Re² = (4/3) Ar.
+//!
+//! The grain's own velocity is measured (as an experiment would), not the slip.
+
+#[path = "customConstants.rs"]
+pub mod custom_constants;
+
+use custom_constants::*;
+use glam::DVec3;
+use sphdem_core::coupling::constants::CouplingConstants;
+use sphdem_core::coupling::drag::{DragLaw, Fluid};
+use sphdem_core::coupling::scheme::CouplingScheme;
+use sphdem_core::coupling::terminal::{settling_transient, stokes_relaxation_time};
+use sphdem_core::dem::contact::{Coulomb, Linear, RollingResistance};
+use sphdem_core::dem::params::DemParams;
+use sphdem_core::dem::particle::DemParticle;
+use sphdem_core::dem::scheme::DemScheme;
+use sphdem_core::dem::wall::Wall;
+use sphdem_core::hooks::NoHooks;
+use sphdem_core::params::Params;
+use sphdem_core::prelude::{Particle, Scheme};
+use sphdem_core::sph::eos::prb_for_sound_speed;
+use sphdem_mpi::driver::CouplingSetup;
+
+#[cfg(not(feature = "LIQ_DEM"))]
+compile_error!("this project is a coupled one: it needs LIQ_DEM");
+
+/// The drag law of this build (one of the features DI_FELICE, STOKES, ERGUN, GIDASPOW, WEN_YU).
+#[cfg(feature = "STOKES")]
+pub type Drag = sphdem_core::coupling::drag::Stokes;
+/// The drag law of this build.
+#[cfg(feature = "ERGUN")]
+pub type Drag = sphdem_core::coupling::drag::Ergun;
+/// The drag law of this build.
+#[cfg(feature = "GIDASPOW")]
+pub type Drag = sphdem_core::coupling::drag::Gidaspow;
+/// The drag law of this build.
+#[cfg(feature = "WEN_YU")]
+pub type Drag = sphdem_core::coupling::drag::WenYu;
+/// The drag law of this build.
+#[cfg(not(any(
+    feature = "STOKES",
+    feature = "ERGUN",
+    feature = "GIDASPOW",
+    feature = "WEN_YU"
+)))]
+pub type Drag = sphdem_core::coupling::drag::DiFelice;
+
+/// The fluid: Wendland kernel, Morris viscosity, superficial density.
+pub struct Column;
+
+impl Scheme for Column {
+    type V = DVec3;
+    type Kernel = sphdem_core::kernel::Wendland;
+    type Viscosity = sphdem_core::sph::viscosity::Morris;
+    const ANTICLUMPING: bool = false;
+    const LIQ_DEM: bool = true;
+}
+
+/// The grain: the linear spring of the paper, coupled.
+pub struct Grain;
+
+impl DemScheme for Grain {
+    type Law = Linear;
+    const COUPLED: bool = true;
+}
+
+/// The coupled scene with drag law `D`, one-way (`ONE_WAY`: the fluid does not feel the grain)
+/// or two-way.
+pub struct SedimentWith<D, const ONE_WAY: bool>(std::marker::PhantomData<D>);
+
+impl<D: DragLaw + Default, const ONE_WAY: bool> CouplingScheme for SedimentWith<D, ONE_WAY> {
+    type Fluid = Column;
+    type Dem = Grain;
+    type Drag = D;
+    const ONE_WAY: bool = ONE_WAY;
+    const VARIABLE_TIMESTEP: bool = cfg!(feature = "LIQ_DEM_VARIABLE_TIMESTEP");
+}
+
+/// The coupled scene of this build: its drag law, and `LIQ_DEM_ONE_WAY_COUPLE`.
+pub type Sediment = SedimentWith<Drag, { cfg!(feature = "LIQ_DEM_ONE_WAY_COUPLE") }>;
+
+/// The fluids of the paper's table (`coupling-and-dem.md` §2).
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum FluidName {
+    /// Water–glycerol: ρ_f = 1150 kg/m³, μ = 8.9e-3 Pa s (Re_p ≈ 0.01).
+    Glycerol,
+    /// Water: ρ_f = 1000 kg/m³, μ = 8.9e-4 Pa s (Re_p ≈ 0.9).
+    Water,
+    /// Air: ρ_f = 1.1839 kg/m³, μ = 1.86e-5 Pa s (Re_p ≈ 3; needs a taller column than this one
+    /// to reach v_t).
+    Air,
+    /// Water at 0.6 μ (Re_p ≈ 2).
+    #[value(name = "water-2re")]
+    Water2Re,
+    /// Water at 0.24 μ (Re_p ≈ 9).
+    #[value(name = "water-10re")]
+    Water10Re,
+}
+
+impl FluidName {
+    /// Density and dynamic viscosity.
+    pub fn fluid(self) -> Fluid {
+        let (density, viscosity) = match self {
+            FluidName::Glycerol => (1150.0, 8.9e-3),
+            FluidName::Water => (1000.0, 8.9e-4),
+            FluidName::Air => (1.1839, 1.86e-5),
+            FluidName::Water2Re => (1000.0, 5.34e-4),
+            FluidName::Water10Re => (1000.0, 2.14e-4),
+        };
+        Fluid { density, viscosity }
+    }
+}
+
+/// The run-time choices of `setup`.
+#[derive(clap::Args, Clone, Debug)]
+pub struct Case {
+    /// Fluid particles across L (PSEP = L/NX)
+    #[arg(long, default_value_t = NX)]
+    pub nx: usize,
+    /// The fluid
+    #[arg(long, value_enum, default_value_t = FluidName::Water)]
+    pub fluid: FluidName,
+    /// End time (s); by default the release time plus 8 τ_p
+    #[arg(long)]
+    pub maxtime: Option<f64>,
+    /// Number of outputs over [0, maxtime]
+    #[arg(long, default_value_t = OUTSTEP)]
+    pub outstep: u64,
+}
+
+impl Default for Case {
+    fn default() -> Self {
+        Case {
+            nx: NX,
+            fluid: FluidName::Water,
+            maxtime: None,
+            outstep: OUTSTEP,
+        }
+    }
+}
+
+impl Case {
+    /// The end time.
+    pub fn maxtime(&self) -> f64 {
+        let tau = stokes_relaxation_time(&self.fluid.fluid(), 2.0 * DEM_RADIUS, DEM_DENS);
+        self.maxtime
+            .unwrap_or(RELEASE_TIME + RELAXATION_TIMES * tau)
+    }
+}
+
+/// The sound speed: CSFAC × VMAX, VMAX = 2 √(2 g 2L).
+pub fn sound_speed() -> f64 {
+    CSFAC * 2.0 * (2.0 * GRAVITY.length() * RMAX[2]).sqrt()
+}
+
+/// The fluid's parameters (the fluid's kinematic viscosity, reference density, sound speed).
+pub fn params(case: &Case) -> Params {
+    let fluid = case.fluid.fluid();
+    let c0 = sound_speed();
+    Params {
+        ndim: 3,
+        rmin: RMIN,
+        rmax: RMAX,
+        periodic: PERIODIC,
+        ghost: GHOST,
+        dens_drop: [0.0; 3],
+        gamma: GAMMA,
+        prb: prb_for_sound_speed(c0, fluid.density, fluid.density, GAMMA),
+        refd: fluid.density,
+        dens: fluid.density,
+        spsound: c0,
+        viscosity: fluid.kinematic_viscosity(),
+        hfac: HFAC,
+        psep: L / case.nx as f64,
+        cfl: CFL,
+        shifting: 0.0,
+        maxtime: case.maxtime(),
+        damptime: RELEASE_TIME,
+        outstep: case.outstep,
+        restart_every_n_steps: RESTART_EVERY_N_STEPS,
+    }
+}
+
+/// The grains' box: the fluid's, with no mirror faces (the floor is a wall).
+pub fn grain_box(case: &Case) -> Params {
+    Params {
+        ghost: [0; 6],
+        ..params(case)
+    }
+}
+
+/// The water column on a lattice of spacing PSEP filling z < DEPTH, at rest in hydrostatic
+/// balance: ρ(z) from P = ρ_0 g (DEPTH − z) through the Tait equation, mass ρ(z) PSEP³.
+pub fn initial_fluid(case: &Case) -> Vec<Particle<DVec3>> {
+    let p = params(case);
+    let dx = p.psep;
+    let nz = (DEPTH / dx).round() as usize;
+    let (n, g) = (case.nx, GRAVITY.length());
+    (0..n * n * nz)
+        .map(|k| {
+            let (i, j, l) = (k % n, (k / n) % n, k / (n * n));
+            let r = DVec3::new(i as f64 + 0.5, j as f64 + 0.5, l as f64 + 0.5) * dx;
+            let pressure = p.refd * g * (DEPTH - r.z);
+            let dens = p.refd * (1.0 + pressure / p.prb).powf(1.0 / GAMMA);
+            Particle::sph(
+                k as u64 + 1,
+                r,
+                DVec3::ZERO,
+                dens,
+                dens * dx * dx * dx,
+                HFAC * dx,
+            )
+        })
+        .collect()
+}
+
+/// The grain, at rest on the column's axis at START_HEIGHT.
+pub fn grains() -> Vec<DemParticle> {
+    let r = DVec3::new(0.5 * L, 0.5 * L, START_HEIGHT);
+    vec![DemParticle::sphere(1, r, DVec3::ZERO, DEM_RADIUS, DEM_DENS)]
+}
+
+/// The floor, for the grains.
+pub fn walls() -> Vec<Wall> {
+    vec![Wall::plane(DVec3::ZERO, DVec3::Z)]
+}
+
+/// The DEM constants: the paper's soft spring, and a step of t_c/50 or the coupling limit
+/// τ_p/5 of `fluid`, whichever is shorter.
+pub fn dem_params(fluid: FluidName) -> DemParams<Linear> {
+    let law = Linear {
+        k: DEM_K,
+        gamma: DEMGAMMA,
+        kt: DEM_K,
+    };
+    let tc = PI / (DEM_K / DEM_MIN_REDUCED_MASS).sqrt();
+    let tau = stokes_relaxation_time(&fluid.fluid(), 2.0 * DEM_RADIUS, DEM_DENS);
+    DemParams {
+        law,
+        friction: Coulomb {
+            mu: 0.0,
+            gamma_t: 0.0,
+        },
+        rolling: RollingResistance { mu_r: 0.0 },
+        dt: (tc / 50.0).min(tau / 5.0),
+        gravity: GRAVITY,
+        v_char: 0.0,
+    }
+}
+
+/// What `run` couples with, from the fluid's parameters: the fluid of the drag laws (ρ_f =
+/// REFD, μ = ν REFD), the coupling radius 2h and the floor, and the release time DAMPTIME.
+pub fn coupling<C: CouplingScheme>(params: &Params) -> CouplingSetup<C, NoHooks>
+where
+    C::Drag: Default,
+{
+    CouplingSetup {
+        constants: CouplingConstants {
+            fluid: Fluid {
+                density: params.refd,
+                viscosity: params.viscosity * params.refd,
+            },
+            radius: COUPLING_RADIUS_OVER_H * params.hfac * params.psep,
+            floor: POROSITY_FLOOR,
+        },
+        drag: C::Drag::default(),
+        release: params.damptime,
+        hooks: NoHooks,
+    }
+}
+
+/// The analytic settling speed (downwards) of the grain at `t` after its release in `fluid`,
+/// with drag law `law`.
+pub fn analytic_speed(law: &impl DragLaw, fluid: &Fluid, t: f64) -> f64 {
+    settling_transient(law, fluid, 2.0 * DEM_RADIUS, DEM_DENS, GRAVITY.length(), t)
+}
