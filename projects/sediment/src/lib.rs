@@ -31,7 +31,12 @@ use sphdem_core::hooks::NoHooks;
 use sphdem_core::params::Params;
 use sphdem_core::prelude::{Particle, Scheme};
 use sphdem_core::sph::eos::prb_for_sound_speed;
-use sphdem_mpi::driver::CouplingSetup;
+use sphdem_io::{globals_file, naming, vtk::Vtu};
+use sphdem_mpi::driver::{
+    grains_base, run_coupled, write_coupled_initial, CouplingSetup, DriverError, RunArgs,
+    RunReport, SetupArgs,
+};
+use std::path::Path;
 
 #[cfg(not(feature = "LIQ_DEM"))]
 compile_error!("this project is a coupled one: it needs LIQ_DEM");
@@ -138,6 +143,12 @@ pub struct Case {
     /// Number of outputs over [0, maxtime]
     #[arg(long, default_value_t = OUTSTEP)]
     pub outstep: u64,
+    /// Height of the grain's centre at the start (m)
+    #[arg(long, default_value_t = START_HEIGHT)]
+    pub height: f64,
+    /// The fluid settles with the grain held until this time (s): DAMPTIME
+    #[arg(long, default_value_t = RELEASE_TIME)]
+    pub release: f64,
 }
 
 impl Default for Case {
@@ -147,6 +158,8 @@ impl Default for Case {
             fluid: FluidName::Water,
             maxtime: None,
             outstep: OUTSTEP,
+            height: START_HEIGHT,
+            release: RELEASE_TIME,
         }
     }
 }
@@ -187,7 +200,7 @@ pub fn params(case: &Case) -> Params {
         cfl: CFL,
         shifting: 0.0,
         maxtime: case.maxtime(),
-        damptime: RELEASE_TIME,
+        damptime: case.release,
         outstep: case.outstep,
         restart_every_n_steps: RESTART_EVERY_N_STEPS,
     }
@@ -226,9 +239,9 @@ pub fn initial_fluid(case: &Case) -> Vec<Particle<DVec3>> {
         .collect()
 }
 
-/// The grain, at rest on the column's axis at START_HEIGHT.
-pub fn grains() -> Vec<DemParticle> {
-    let r = DVec3::new(0.5 * L, 0.5 * L, START_HEIGHT);
+/// The grain, at rest on the column's axis at the case's height.
+pub fn grains(case: &Case) -> Vec<DemParticle> {
+    let r = DVec3::new(0.5 * L, 0.5 * L, case.height);
     vec![DemParticle::sphere(1, r, DVec3::ZERO, DEM_RADIUS, DEM_DENS)]
 }
 
@@ -285,4 +298,120 @@ where
 /// with drag law `law`.
 pub fn analytic_speed(law: &impl DragLaw, fluid: &Fluid, t: f64) -> f64 {
     settling_transient(law, fluid, 2.0 * DEM_RADIUS, DEM_DENS, GRAVITY.length(), t)
+}
+
+/// One settling run, measured.
+pub struct Settling {
+    /// Time after the release and the measured and analytic settling speeds (downwards), at
+    /// each output after the release.
+    pub samples: Vec<(f64, f64, f64)>,
+    /// The measured terminal velocity (the mean of the last quarter of the samples) over the
+    /// analytic one, minus one.
+    pub terminal_error: f64,
+    /// The largest |v − v_analytic| over the samples, relative to the terminal velocity.
+    pub transient_error: f64,
+    /// Fluid steps taken.
+    pub steps: u64,
+    /// Wall-clock seconds stepping.
+    pub seconds: f64,
+}
+
+/// Set up and run `case` with the coupling `C` in `dir` (files `sediment*`, and the run's
+/// `out*`); returns the run's base name and report.
+pub fn setup_and_run<C: CouplingScheme<Dem = Grain>>(
+    case: &Case,
+    dir: &Path,
+) -> Result<(String, RunReport), DriverError>
+where
+    C::Drag: Default,
+{
+    std::fs::create_dir_all(dir)
+        .map_err(|e| DriverError::Usage(format!("{}: {e}", dir.display())))?;
+    let init = dir.join("sediment").to_string_lossy().into_owned();
+    let out = dir.join("out").to_string_lossy().into_owned();
+    let setup = SetupArgs {
+        name: init.clone(),
+        force: true,
+    };
+    write_coupled_initial::<Grain>(
+        &setup,
+        initial_fluid(case),
+        params(case),
+        grains(case),
+        grain_box(case),
+        dem_params(case.fluid),
+        walls(),
+    )?;
+    let args = RunArgs {
+        input: init,
+        step: 0,
+        output: out.clone(),
+        maxtime: None,
+        overwrite: true,
+        quiet: true,
+        base64: false,
+        split: None,
+    };
+    let report = run_coupled(&args, walls(), coupling::<C>)?;
+    Ok((out, report))
+}
+
+/// The grain's position and velocity at output `k` of run `out`.
+pub fn grain_at(out: &str, k: u64) -> Result<(DVec3, DVec3), DriverError> {
+    let path = naming::output_vtu(&grains_base(out), k, 0);
+    let vtu = Vtu::read(&path)?;
+    let bad = || DriverError::Usage(format!("{}: not one grain's output", path.display()));
+    let r = vtu.points.as_ref().ok_or_else(bad)?.values.to_f64();
+    let v = vtu.point_array("v").ok_or_else(bad)?.values.to_f64();
+    if r.len() != 3 || v.len() != 3 {
+        return Err(bad());
+    }
+    Ok((DVec3::from_slice(&r), DVec3::from_slice(&v)))
+}
+
+/// The times of the outputs of run `out`.
+pub fn output_times(out: &str) -> Result<Vec<f64>, DriverError> {
+    Ok(globals_file::read_table(&naming::globals(out, 0))?
+        .column("time")
+        .unwrap_or_default())
+}
+
+/// Set up and run `case` with the coupling `C` in `dir`, and measure the grain's own settling
+/// velocity at every output after the release against the analytic transient of `C`'s drag law.
+pub fn settle<C: CouplingScheme<Dem = Grain>>(
+    case: &Case,
+    dir: &Path,
+) -> Result<Settling, DriverError>
+where
+    C::Drag: Default,
+{
+    let (out, report) = setup_and_run::<C>(case, dir)?;
+    let times = output_times(&out)?;
+    let (law, fluid) = (C::Drag::default(), case.fluid.fluid());
+    let mut samples = Vec::new();
+    for (k, &t) in times.iter().enumerate().filter(|(_, t)| **t > case.release) {
+        let (_, v) = grain_at(&out, k as u64)?;
+        let t = t - case.release;
+        samples.push((t, -v.z, analytic_speed(&law, &fluid, t)));
+    }
+    if samples.len() < 4 {
+        return Err(DriverError::Usage(format!(
+            "{} outputs after the release; raise --outstep or --maxtime",
+            samples.len()
+        )));
+    }
+    let vt = analytic_speed(&law, &fluid, 50.0 * samples[samples.len() - 1].0);
+    let tail = &samples[samples.len() * 3 / 4..];
+    let measured = tail.iter().map(|s| s.1).sum::<f64>() / tail.len() as f64;
+    let transient_error = samples
+        .iter()
+        .map(|s| (s.1 - s.2).abs() / vt)
+        .fold(0.0, f64::max);
+    Ok(Settling {
+        terminal_error: measured / vt - 1.0,
+        transient_error,
+        samples,
+        steps: report.steps,
+        seconds: report.step_seconds,
+    })
 }
