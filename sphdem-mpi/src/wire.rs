@@ -67,6 +67,7 @@ mod tests {
             dddt: next(),
             press: next(),
             colour: next(),
+            porosity: next(),
         }
     }
 
@@ -78,8 +79,8 @@ mod tests {
         ];
         let mut bytes = Vec::new();
         encode(&ps, &mut bytes);
-        // tag (8), kind (4), 9 vectors and 6 scalars as f64
-        assert_eq!(bytes.len(), 3 * (8 + 4 + 8 * (9 * V::NDIM + 6)));
+        // tag (8), kind (4), 9 vectors and 7 scalars as f64
+        assert_eq!(bytes.len(), 3 * (8 + 4 + 8 * (9 * V::NDIM + 7)));
         let mut back = vec![Particle::default()];
         decode(&bytes, &mut back);
         assert_eq!(&back[1..], &ps[..]);
