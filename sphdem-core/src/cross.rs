@@ -3,15 +3,38 @@
 //! same machinery as the sums within a species: a cell grid anchored at the origin, candidates in
 //! the canonical order (by tag, then position) within each cell, lists built in parallel pieces,
 //! and a gather that writes only to A's own output, so the result is bit-identical on any number
-//! of threads and ranks. B's ghosts must reach as deep as the radius
-//! ([`ParticleData::set_ghost_margin`]). The porosity of the fluid from the DEM grains, the fluid
+//! of threads and ranks. B's ghosts must reach as deep as the radius plus the lists' skin
+//! ([`ParticleData::set_ghost_margin`]). Like the Verlet lists within a species, the lists keep
+//! the candidates within the radius plus a skin ([`CROSS_SKIN`]) and are kept while neither
+//! species has been rebuilt and the particles have moved less than the skin between them
+//! ([`CrossLists::refresh`], decided on all ranks together). The porosity of the fluid from the DEM grains, the fluid
 //! velocity at the grains and the drag reaction gathered back to the fluid are sums of this kind.
 
 use crate::data::{canonical, ParticleData};
-use crate::neighbours::{CellGrid, Neighbour, VerletLists};
+use crate::lanes::{F64x2, Lanes, PairVector};
+use crate::neighbours::{in_pairs, CellGrid, Located, VerletLists};
 use crate::species::Species;
 use crate::vector::Vector;
 use rayon::prelude::*;
+
+/// The largest distance between `then[i]` and `now(i)` over i (infinite if one is not finite).
+fn moved_by<V: Vector>(then: &[V], now: impl Fn(usize) -> V + Sync) -> f64 {
+    then.par_iter()
+        .enumerate()
+        .map(|(i, r0)| {
+            let d2 = (now(i) - *r0).norm2();
+            if d2.is_nan() {
+                f64::INFINITY
+            } else {
+                d2
+            }
+        })
+        .reduce(|| 0.0, f64::max)
+        .sqrt()
+}
+
+/// The skin of the cross lists, as a fraction of their radius.
+pub const CROSS_SKIN: f64 = 0.05;
 
 /// The lists of A's local particles into B's particles (owned and ghosts) within one radius.
 #[derive(Clone, Debug, Default)]
@@ -19,74 +42,140 @@ pub struct CrossLists<V: Vector> {
     grid: CellGrid<V>,
     lists: VerletLists,
     radius: f64,
+    /// The positions of a's locals and b's particles, and the rebuild counts of both, when the
+    /// lists were built.
+    built_a: Vec<V>,
+    built_b: Vec<V>,
+    rebuilds: (u64, u64),
 }
 
 impl<V: Vector> CrossLists<V> {
     /// Build the lists of every local particle of `a` into the particles of `b` within
-    /// `radius`, in the canonical order of b's particles within each cell.
+    /// `radius` and the skin, in the canonical order of b's particles within each cell.
     pub fn build<P: Species<V>, Q: Species<V>>(
         &mut self,
         a: &ParticleData<V, P>,
         b: &ParticleData<V, Q>,
         radius: f64,
     ) {
+        let reach = radius * (1.0 + CROSS_SKIN);
         let (lower, upper) = a.halo().sub_domain();
-        let pad = V::from_slice(&[radius; 3]);
-        self.grid.reshape(lower - pad, upper + pad, radius);
+        let pad = V::from_slice(&[reach; 3]);
+        self.grid.reshape(lower - pad, upper + pad, reach);
         let bs = b.all();
         self.grid
             .fill(bs.len(), |i| (bs[i].position(), bs[i].smoothing_length()));
         self.grid.sort_within_cells(|i| canonical(&bs[i as usize]));
         let locals = a.locals();
         self.lists
-            .build_cross(&self.grid, locals.len(), |i| locals[i].position(), radius);
+            .build_cross(&self.grid, locals.len(), |i| locals[i].position(), reach);
         self.radius = radius;
+        self.built_a.clear();
+        self.built_a.extend(locals.iter().map(|p| p.position()));
+        self.built_b.clear();
+        self.built_b.extend(bs.iter().map(|p| p.position()));
+        self.rebuilds = (a.rebuilds(), b.rebuilds());
     }
 
-    /// The particles of `b` within the radius of A's local particle at `r` (candidate list
-    /// `i`), in the canonical order, with r_ab = r − r_b.
+    /// Keep the lists if they still hold every pair within `radius` (neither species rebuilt
+    /// since, the same radius, and the largest displacements of an a and a b since add up to
+    /// less than the skin; agreed over the ranks), else rebuild them. Returns true if rebuilt.
+    pub fn refresh<P: Species<V>, Q: Species<V>>(
+        &mut self,
+        a: &ParticleData<V, P>,
+        b: &ParticleData<V, Q>,
+        radius: f64,
+    ) -> bool {
+        let (locals, bs) = (a.locals(), b.all());
+        let same = self.radius == radius
+            && self.rebuilds == (a.rebuilds(), b.rebuilds())
+            && self.built_a.len() == locals.len()
+            && self.built_b.len() == bs.len();
+        let holds = same && {
+            let da = moved_by(&self.built_a, |i| locals[i].position());
+            let db = moved_by(&self.built_b, |i| bs[i].position());
+            da + db < CROSS_SKIN * radius
+        };
+        if a.halo().min_all(if holds { 1.0 } else { 0.0 }) == 1.0 {
+            return false;
+        }
+        self.build(a, b, radius);
+        true
+    }
+
+    /// The candidates of A's local particle `i` at `r` among the entries `b`.
     #[inline(always)]
-    pub fn neighbours<'a, Q: Species<V>>(
+    pub fn candidates<'a, Q: Located<V>>(
         &'a self,
         i: usize,
         r: V,
         b: &'a [Q],
-    ) -> impl Iterator<Item = Neighbour<'a, Q, V>> + 'a {
-        let r2 = self.radius * self.radius;
-        self.lists.of(i).iter().filter_map(move |&k| {
-            let p = &b[k as usize];
-            let dr = r - p.position();
-            let d2 = dr.norm2();
-            (d2 < r2).then(|| Neighbour {
-                p,
-                index: k as usize,
-                dr,
-                r: d2.sqrt(),
-            })
-        })
+    ) -> CrossPairs<'a, Q, V> {
+        CrossPairs {
+            r,
+            list: self.lists.of(i),
+            b,
+            radius: self.radius,
+        }
+    }
+}
+
+/// The candidates of one particle of A among the entries of B: every entry within the lists'
+/// radius, and some within its skin beyond. A sum over them must be one whose terms vanish
+/// beyond the radius (a kernel of that support), as every coupling sum is: it then runs
+/// through them unfiltered, two at a time, without a branch.
+pub struct CrossPairs<'a, Q, V: Vector> {
+    r: V,
+    list: &'a [u32],
+    b: &'a [Q],
+    radius: f64,
+}
+
+impl<'a, Q: Located<V>, V: Vector> CrossPairs<'a, Q, V> {
+    /// `f([b0, b1], r_ab, r²)` for the candidates two at a time (two lanes), in list order; an
+    /// odd last one is paired with `pad` at r_ab = (radius, 0, 0), which must add nothing (a
+    /// weightless entry).
+    #[inline(always)]
+    pub fn for_pairs(self, pad: &'a Q, mut f: impl FnMut([&'a Q; 2], Lanes<V>, F64x2)) {
+        let pad_dr = V::from_slice(&[self.radius, 0.0, 0.0]);
+        in_pairs(self.list, |j, keep| {
+            let b0 = &self.b[*j[0] as usize];
+            let (b1, dr1) = if keep[1] {
+                let b1 = &self.b[*j[1] as usize];
+                (b1, self.r - b1.position())
+            } else {
+                (pad, pad_dr)
+            };
+            let dr = Lanes::new(self.r - b0.position(), dr1);
+            f([b0, b1], dr, dr.dot(dr));
+        });
     }
 }
 
 impl<V: Vector, P: Species<V>> ParticleData<V, P> {
-    /// `out[i] = f(i, a, the particles of b within the radius of `lists`)` for every local
-    /// particle a of this species, in parallel, over lists built by [`CrossLists::build`] for
-    /// these particles and `b` as they are now. Reads everything, writes only `out`.
+    /// `out[i] = f(i, a, the candidates of a among `b`)` for every local particle a of this
+    /// species, in parallel, over lists built by [`CrossLists::build`] for these particles and
+    /// a species B as they are now; `b` holds one entry per particle of B (a packed copy of what
+    /// the sum reads, in the order of B's [`ParticleData::all`]). Reads everything, writes only
+    /// `out`.
     pub fn gather_cross<'b, Q, T, F>(
         &self,
-        b: &'b ParticleData<V, Q>,
+        b: &'b [Q],
         lists: &'b CrossLists<V>,
         out: &mut Vec<T>,
         f: F,
     ) where
-        Q: Species<V>,
+        Q: Located<V> + Sync,
         T: Send,
-        F: Fn(usize, &P, &mut dyn Iterator<Item = Neighbour<'b, Q, V>>) -> T + Sync,
+        F: Fn(usize, &P, CrossPairs<'b, Q, V>) -> T + Sync,
     {
-        let bs = b.all();
+        assert_eq!(b.len(), lists.built_b.len(), "one entry per particle of B");
         out.clear();
-        out.par_extend(self.locals().par_iter().enumerate().map(|(i, a)| {
-            let mut near = lists.neighbours(i, a.position(), bs);
-            f(i, a, &mut near)
-        }));
+        out.par_extend(
+            self.locals()
+                .par_iter()
+                .enumerate()
+                .map(|(i, a)| f(i, a, lists.candidates(i, a.position(), b))),
+        );
     }
 }

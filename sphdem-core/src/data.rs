@@ -25,6 +25,8 @@ pub struct ParticleData<V: Vector, P: Species<V> = Particle<V>> {
     scratch: Vec<P>,
     support: f64,
     ghost_margin: f64,
+    /// Rebuilds so far (each re-sorts the particles and remakes the ghosts).
+    rebuilds: u64,
     halo: Box<dyn Halo<V, P>>,
     /// The global variables (time, step, dt, ...), passed to every user closure.
     pub globals: Globals,
@@ -49,6 +51,7 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
             scratch: Vec::new(),
             support,
             ghost_margin: 0.0,
+            rebuilds: 0,
             halo,
             globals,
         }
@@ -439,8 +442,15 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         self.rebuild_checked()
     }
 
+    /// The number of rebuilds so far: the particles' order and their ghosts are those of the
+    /// last one, so an index into [`ParticleData::all`] stays valid while it is unchanged.
+    pub fn rebuilds(&self) -> u64 {
+        self.rebuilds
+    }
+
     /// [`ParticleData::rebuild`] once the particles are known to be finite.
     fn rebuild_checked(&mut self) -> Result<(), SimError> {
+        self.rebuilds += 1;
         let (step, time) = (self.globals.step, self.globals.time);
         self.particles.truncate(self.n_local);
         let t0 = Instant::now();

@@ -16,6 +16,11 @@ pub struct Timers {
     pub halo: f64,
     /// Writing files.
     pub io: f64,
+    /// With `LIQ_DEM`: the coupling sums (porosity, the fluid at the grains, the reaction),
+    /// part of `step`.
+    pub coupling: f64,
+    /// With `LIQ_DEM`: the DEM stage stepping the grains, part of `step`.
+    pub grains: f64,
 }
 
 /// The state of a run that is not per particle.

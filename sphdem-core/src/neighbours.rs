@@ -211,7 +211,7 @@ pub struct VerletLists {
 /// Call `f` with the items two at a time, for a test on two lanes: ([x, y], [true, true]), and
 /// for an odd count a last ([z, z], [true, false]), whose second lane is to be ignored.
 #[inline(always)]
-fn in_pairs<T>(items: &[T], mut f: impl FnMut([&T; 2], [bool; 2])) {
+pub(crate) fn in_pairs<T>(items: &[T], mut f: impl FnMut([&T; 2], [bool; 2])) {
     let mut pairs = items.chunks_exact(2);
     for two in pairs.by_ref() {
         f([&two[0], &two[1]], [true, true]);

@@ -9,7 +9,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// The column names, in order.
-pub const COLUMNS: [&str; 31] = [
+pub const COLUMNS: [&str; 33] = [
     "outstep",
     "time",
     "step",
@@ -31,6 +31,8 @@ pub const COLUMNS: [&str; 31] = [
     "wt_continuity",
     "wt_io",
     "wt_halo",
+    "wt_coupling",
+    "wt_grains",
     "porosity_clamped",
     "custom0",
     "custom1",
@@ -87,6 +89,8 @@ impl GlobalsFile {
             t.continuity,
             t.io,
             t.halo,
+            t.coupling,
+            t.grains,
             g.porosity_clamped as f64,
         ];
         values.extend_from_slice(&g.custom);

@@ -1,9 +1,10 @@
 //! A cross-species pair sum: the solid fraction 1 − ε at fluid particles from the DEM grains'
-//! volumes, Σ_j V_j W(r_aj, h_c) with a coupling radius 2h_c larger than the grains' own cutoff,
+//! volumes, Σ_j V_j W(r_aj, h_c) (the porosity sum of the coupling) with a coupling radius 2h_c larger than the grains' own cutoff,
 //! in a periodic box, against the direct double sum over every periodic image, and bit-identical
 //! on one and two threads.
 
 use glam::DVec3;
+use sphdem_core::coupling::porosity::{porosity, solids};
 use sphdem_core::cross::CrossLists;
 use sphdem_core::dem::particle::DemParticle;
 use sphdem_core::dem::placement::{add_random_dem_particles, Grains};
@@ -48,11 +49,10 @@ fn solid_fraction(hc: f64) -> Vec<(u64, f64)> {
     let (a, b) = species(hc);
     let mut lists = CrossLists::default();
     lists.build(&a, &b, 2.0 * hc);
-    let mut out = Vec::new();
-    a.gather_cross(&b, &lists, &mut out, |_, _, near| {
-        near.map(|n| 4.0 / 3.0 * std::f64::consts::PI * n.p.radius.powi(3) * w(n.r, hc))
-            .sum::<f64>()
-    });
+    let (mut eps, mut packed) = (Vec::new(), Vec::new());
+    solids(&b, &mut packed);
+    porosity::<Wendland>(&a, &packed, &lists, hc, 0.0, &mut eps);
+    let out = eps.iter().map(|e| 1.0 - e);
     let mut by_tag: Vec<(u64, f64)> = a.locals().iter().map(|p| p.tag).zip(out).collect();
     by_tag.sort_by_key(|(t, _)| *t);
     by_tag

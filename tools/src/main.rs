@@ -13,6 +13,7 @@
 //!
 //! Every command that measures writes a PNG picture of what it measured (see `figures`).
 
+mod block;
 mod compare;
 mod dem;
 mod figures;
@@ -65,6 +66,9 @@ enum CaseName {
     /// One grain settling in a column of fluid, coupled (projects/sediment; validate)
     #[value(name = "sediment")]
     Sediment,
+    /// A rigid porous block settling through a closed column (projects/porous_block; validate)
+    #[value(name = "porous_block")]
+    PorousBlock,
 }
 
 /// Codes `compare` can run.
@@ -99,6 +103,12 @@ enum Command {
         /// Drag law and coupling (sediment)
         #[arg(long, value_enum, default_value = "di-felice")]
         model: sedimentation::Model,
+        /// The block's porosity (porous_block)
+        #[arg(long, default_value_t = porous_block::custom_constants::POROSITY)]
+        porosity: f64,
+        /// Lowest and highest lattice planes of the block (porous_block; m)
+        #[arg(long, value_delimiter = ',', value_name = "BOTTOM,TOP")]
+        block: Option<Vec<f64>>,
         /// Coefficient of restitution (dem_bounce; default 0.5; dem_impacts: of the wall impacts,
         /// default 1)
         #[arg(long)]
@@ -634,7 +644,21 @@ fn main() {
             friction,
             fluid,
             model,
+            porosity,
+            block: planes,
         } => match case {
+            CaseName::PorousBlock => {
+                let mut c = porous_block::Case {
+                    porosity: *porosity,
+                    nx: nx.unwrap_or(::sediment::custom_constants::NX),
+                    fluid: fluid.unwrap_or(::sediment::FluidName::Water),
+                    ..Default::default()
+                };
+                if let Some([bottom, top]) = planes.as_deref() {
+                    (c.bottom, c.top) = (*bottom, *top);
+                }
+                block::validate(&c, dir, bound.unwrap_or(0.02))
+            }
             CaseName::TaylorGreen => validate(nx.unwrap_or(50), dir, bound.unwrap_or(0.02)),
             CaseName::Poiseuille => {
                 poiseuille::validate(&dir.join("poiseuille"), bound.unwrap_or(0.02))
@@ -677,7 +701,8 @@ fn main() {
             CaseName::Poiseuille
             | CaseName::DemBounce
             | CaseName::DemImpacts
-            | CaseName::Sediment => Err(DriverError::Usage(format!(
+            | CaseName::Sediment
+            | CaseName::PorousBlock => Err(DriverError::Usage(format!(
                 "{} is a validation case: use `sphdem validate {}`",
                 case.name(),
                 case.name()

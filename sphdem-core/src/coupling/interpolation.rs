@@ -8,14 +8,19 @@
 //! accelerations (−∇P + ∇·τ = ρ a at each fluid particle, with ρ the density it carries:
 //! the superficial density with `LIQ_DEM`), the "density-weighted SPH pressure and viscous
 //! accelerations" of the original (§1.1). A grain whose Shepard sum S_j is below one half lies
-//! outside the fluid (above the free surface, or in a gap): it is not coupled.
+//! outside the fluid (above the free surface, or in a gap): it is not coupled. The same pass
+//! gives the coupling Shepard sum S_c,j = Σ_b (m_b/ρ_b) W(r_jb, h_c) with the coupling kernel,
+//! which shares the grain's reaction among the fluid ([`super::reaction`]).
 
 use crate::cross::CrossLists;
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
-use crate::kernel::Normalised;
+use crate::kernel::{KernelValue, Normalised};
+use crate::lanes::{F64x2, Lanes, Real};
+use crate::neighbours::Located;
 use crate::particle::Particle;
 use glam::DVec3;
+use rayon::prelude::*;
 
 /// Below this Shepard sum a grain is outside the fluid and not coupled.
 pub const MIN_SHEPARD: f64 = 0.5;
@@ -31,34 +36,97 @@ pub struct FluidAtGrain {
     pub stress: DVec3,
     /// The Shepard sum S_j (≈ 1 inside the fluid).
     pub shepard: f64,
+    /// The coupling Shepard sum S_c,j with the coupling kernel and length h_c.
+    pub coupling_shepard: f64,
+}
+
+/// What the interpolation reads of a fluid particle (96 bytes, so the sums over the grains
+/// stream through a compact array rather than the particles).
+#[derive(Copy, Clone, Debug, Default)]
+pub struct FluidSample {
+    /// Position.
+    pub r: DVec3,
+    /// Smoothing length.
+    pub h: f64,
+    /// The factors of the fluid's kernel at h.
+    pub kernel: KernelValue,
+    /// Volume m/ρ.
+    pub volume: f64,
+    /// Velocity.
+    pub v: DVec3,
+    /// Porosity.
+    pub porosity: f64,
+    /// m (a_p + a_v): the particle's share of the stress divergence.
+    pub stress: DVec3,
+}
+
+impl Located<DVec3> for FluidSample {
+    #[inline(always)]
+    fn position(&self) -> DVec3 {
+        self.r
+    }
+    #[inline(always)]
+    fn smoothing_length(&self) -> f64 {
+        self.h
+    }
+}
+
+/// The samples of all fluid particles (owned and ghosts, in step) of `fluid`, in their order,
+/// into `out`, with the fluid's kernel `K`.
+pub fn fluid_samples<K: Normalised<DVec3>>(
+    fluid: &ParticleData<DVec3, Particle<DVec3>>,
+    out: &mut Vec<FluidSample>,
+) {
+    out.clear();
+    out.par_extend(fluid.all().par_iter().map(|p| FluidSample {
+        r: p.r,
+        h: p.h,
+        kernel: KernelValue::new::<K, DVec3>(p.h),
+        volume: p.mass / p.dens,
+        v: p.v,
+        porosity: p.porosity,
+        stress: (p.fp + p.fv) * p.mass,
+    }));
 }
 
 /// The fluid at every local grain of `grains` (in `out`, in the order of `grains.locals()`;
-/// `None` for a grain outside the fluid, S_j < [`MIN_SHEPARD`]), from the fluid particles of
-/// `fluid` (owned and ghosts, in step with their owners: porosities, pressure and viscous
-/// accelerations) in `lists` (built from `grains` into `fluid` with radius at least
-/// `K::SUPPORT`·h_max).
-pub fn fluid_at_grains<K: Normalised<DVec3>>(
+/// `None` for a grain outside the fluid, S_j < [`MIN_SHEPARD`]), from the [`FluidSample`]s of
+/// the fluid particles (`samples`, owned and ghosts, in step with their owners, made with the
+/// fluid's kernel `K`) in `lists` (built from `grains` into the fluid with radius at least
+/// `K::SUPPORT`·h_max and the coupling radius), and the coupling Shepard sum with the coupling
+/// kernel `C` of length `h_c`.
+pub fn fluid_at_grains<K: Normalised<DVec3>, C: Normalised<DVec3>>(
     grains: &ParticleData<DVec3, DemParticle>,
-    fluid: &ParticleData<DVec3, Particle<DVec3>>,
+    samples: &[FluidSample],
     lists: &CrossLists<DVec3>,
+    h_c: f64,
     out: &mut Vec<Option<FluidAtGrain>>,
 ) {
-    grains.gather_cross(fluid, lists, out, |_, _, near| {
-        let (mut s, mut u, mut eps, mut stress) = (0.0, DVec3::ZERO, 0.0, DVec3::ZERO);
-        for n in near {
-            let w = K::w(n.r, n.p.h);
-            let vw = n.p.mass / n.p.dens * w;
+    let coupling = KernelValue::new::<C, DVec3>(h_c);
+    let pad = FluidSample::default();
+    grains.gather_cross(samples, lists, out, |_, _, near| {
+        let zero = F64x2::splat(0.0);
+        let (mut s, mut eps, mut sc) = (zero, zero, zero);
+        let (mut u, mut stress) = (Lanes::<DVec3>::default(), Lanes::<DVec3>::default());
+        near.for_pairs(&pad, |[b0, b1], _, r2| {
+            let r = r2.sqrt();
+            let (k0, k1) = (b0.kernel, b1.kernel);
+            let w = F64x2::new(k0.w_scale, k1.w_scale) * K::k(r * F64x2::new(k0.inv_h, k1.inv_h));
+            let volume = F64x2::new(b0.volume, b1.volume);
+            let vw = volume * w;
             s += vw;
-            u += n.p.v * vw;
-            eps += n.p.porosity * vw;
-            stress += (n.p.fp + n.p.fv) * (n.p.mass * w);
-        }
+            u += Lanes::new(b0.v, b1.v) * vw;
+            eps += F64x2::new(b0.porosity, b1.porosity) * vw;
+            stress += Lanes::new(b0.stress, b1.stress) * w;
+            sc += volume * coupling.w::<C, _>(r);
+        });
+        let s = s.sum();
         (s >= MIN_SHEPARD).then(|| FluidAtGrain {
-            velocity: u / s,
-            porosity: eps / s,
-            stress: stress / s,
+            velocity: u.sum() / s,
+            porosity: eps.sum() / s,
+            stress: stress.sum() / s,
             shepard: s,
+            coupling_shepard: sc.sum(),
         })
     });
 }
@@ -116,8 +184,9 @@ mod tests {
         let (fluid, grains) = super::super::test_scene(fluid, grains, bounds, 0.0);
         let mut lists = CrossLists::default();
         lists.build(&grains, &fluid, Wendland::SUPPORT * 1.3 * dx);
-        let mut out = Vec::new();
-        fluid_at_grains::<Wendland>(&grains, &fluid, &lists, &mut out);
+        let (mut out, mut samples) = (Vec::new(), Vec::new());
+        fluid_samples::<Wendland>(&fluid, &mut samples);
+        fluid_at_grains::<Wendland, Wendland>(&grains, &samples, &lists, 1.3 * dx, &mut out);
         let inside = out[0].expect("the grain inside the fluid is coupled");
         assert!((inside.velocity - u).length() < 1e-14, "{inside:?}");
         assert!((inside.porosity - 0.8).abs() < 1e-14);
@@ -127,6 +196,8 @@ mod tests {
             "{inside:?}"
         );
         assert!((inside.shepard - 1.0).abs() < 0.02, "{inside:?}");
+        // with the coupling kernel the fluid's own, the two Shepard sums agree
+        assert!((inside.coupling_shepard - inside.shepard).abs() < 1e-14);
         // at the surface the sum is about one half, and what is seen is still the fluid's
         if let Some(surface) = out[1] {
             assert!((surface.velocity - u).length() < 1e-14);

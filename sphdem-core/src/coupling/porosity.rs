@@ -11,30 +11,67 @@
 use crate::cross::CrossLists;
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
-use crate::kernel::Normalised;
+use crate::kernel::{KernelValue, Normalised};
+use crate::lanes::{F64x2, Real};
+use crate::neighbours::Located;
 use crate::particle::Particle;
 use glam::DVec3;
+use rayon::prelude::*;
 
 /// The porosity floor of the seed, ε ≥ 0.37.
 pub const POROSITY_FLOOR: f64 = 0.37;
 
+/// What the porosity sum reads of a grain: its centre and volume V_j (32 bytes, so the sum
+/// streams through a compact array rather than the grains).
+#[derive(Copy, Clone, Debug, Default)]
+pub struct Solid {
+    /// The centre.
+    pub r: DVec3,
+    /// The volume (4/3)π R³.
+    pub volume: f64,
+}
+
+impl Located<DVec3> for Solid {
+    #[inline(always)]
+    fn position(&self) -> DVec3 {
+        self.r
+    }
+    #[inline(always)]
+    fn smoothing_length(&self) -> f64 {
+        0.0
+    }
+}
+
+/// The solids of all grains (owned and ghosts) of `grains`, in their order, into `out`.
+pub fn solids(grains: &ParticleData<DVec3, DemParticle>, out: &mut Vec<Solid>) {
+    out.clear();
+    out.par_extend(grains.all().par_iter().map(|g| Solid {
+        r: g.r,
+        volume: 4.0 / 3.0 * std::f64::consts::PI * g.radius.powi(3),
+    }));
+}
+
 /// The porosity at every local fluid particle of `fluid` (in `out`, in the order of
-/// `fluid.locals()`), from the grains of `grains` (owned and ghosts) in `lists` (built from
-/// `fluid` into `grains` with the coupling radius), with the coupling kernel `K` of length
-/// `h_c`, held at `floor` from below. Returns the number of particles held at the floor.
+/// `fluid.locals()`), from the grains' [`Solid`]s (`solids`, one per grain, owned and ghosts)
+/// in `lists` (built from `fluid` into the grains with the coupling radius), with the coupling
+/// kernel `K` of length `h_c`, held at `floor` from below. Returns the number of particles held
+/// at the floor.
 pub fn porosity<K: Normalised<DVec3>>(
     fluid: &ParticleData<DVec3, Particle<DVec3>>,
-    grains: &ParticleData<DVec3, DemParticle>,
+    solids: &[Solid],
     lists: &CrossLists<DVec3>,
     h_c: f64,
     floor: f64,
     out: &mut Vec<f64>,
 ) -> usize {
-    fluid.gather_cross(grains, lists, out, |_, _, near| {
-        let solid: f64 = near
-            .map(|n| 4.0 / 3.0 * std::f64::consts::PI * n.p.radius.powi(3) * K::w(n.r, h_c))
-            .sum();
-        1.0 - solid
+    let kernel = KernelValue::new::<K, DVec3>(h_c);
+    let pad = Solid::default();
+    fluid.gather_cross(solids, lists, out, |_, _, near| {
+        let mut solid = F64x2::splat(0.0);
+        near.for_pairs(&pad, |[b0, b1], _, r2| {
+            solid += F64x2::new(b0.volume, b1.volume) * kernel.w::<K, _>(r2.sqrt());
+        });
+        1.0 - solid.sum()
     });
     let mut clamped = 0;
     for eps in out.iter_mut().filter(|e| **e < floor) {
@@ -42,6 +79,42 @@ pub fn porosity<K: Normalised<DVec3>>(
         clamped += 1;
     }
     clamped
+}
+
+/// The porosity (held at `floor`) at each of the fluid particles `fluid` (in their order) from
+/// the grains `grains`, in the box `bounds` (on one process), with the coupling kernel `K` of
+/// reach `radius`: what a setup needs to start the fluid at rest in a bed, at its superficial
+/// density ρ̂ = ερ.
+pub fn porosity_of<K: Normalised<DVec3>>(
+    fluid: &[Particle<DVec3>],
+    grains: &[DemParticle],
+    bounds: crate::halo::Boundaries<DVec3>,
+    radius: f64,
+    floor: f64,
+) -> Result<Vec<f64>, crate::error::SimError> {
+    use crate::globals::Globals;
+    use crate::halo::SerialHalo;
+    let halo = Box::new(SerialHalo::new(bounds.clone()));
+    let mut fluid_data = ParticleData::new(fluid.to_vec(), K::SUPPORT, halo, Globals::default());
+    let halo = Box::new(SerialHalo::<DVec3, DemParticle>::new(bounds));
+    let mut grain_data = ParticleData::new(grains.to_vec(), 2.0, halo, Globals::default());
+    grain_data.set_ghost_margin(radius);
+    fluid_data.rebuild()?;
+    grain_data.rebuild()?;
+    let mut lists = CrossLists::default();
+    lists.build(&fluid_data, &grain_data, radius);
+    let (mut eps, mut packed) = (Vec::new(), Vec::new());
+    let h_c = radius / K::SUPPORT;
+    solids(&grain_data, &mut packed);
+    porosity::<K>(&fluid_data, &packed, &lists, h_c, floor, &mut eps);
+    // back to the callers' order (the rebuild sorted the particles by cell)
+    let by_tag: std::collections::HashMap<u64, f64> = fluid_data
+        .locals()
+        .iter()
+        .zip(&eps)
+        .map(|(p, &e)| (p.tag, e))
+        .collect();
+    Ok(fluid.iter().map(|p| by_tag[&p.tag]).collect())
 }
 
 #[cfg(test)]
@@ -77,11 +150,7 @@ mod tests {
         n_grains: usize,
         radius: f64,
         h_c: f64,
-    ) -> (
-        ParticleData<DVec3>,
-        ParticleData<DVec3, DemParticle>,
-        CrossLists<DVec3>,
-    ) {
+    ) -> (ParticleData<DVec3>, Vec<Solid>, CrossLists<DVec3>) {
         let fluid: Vec<_> = lattice(l, n_fluid, 0.5)
             .enumerate()
             .map(|(i, r)| Particle::sph(i as u64, r, DVec3::ZERO, 1000.0, 1.0, l / n_fluid as f64))
@@ -94,7 +163,9 @@ mod tests {
         let (fluid, grains) = super::super::test_scene(fluid, grains, periodic(l), reach);
         let mut lists = CrossLists::default();
         lists.build(&fluid, &grains, reach);
-        (fluid, grains, lists)
+        let mut packed = Vec::new();
+        solids(&grains, &mut packed);
+        (fluid, packed, lists)
     }
 
     #[test]

@@ -7,67 +7,92 @@
 //!
 //! so Σ_a m_a a_a = −Σ_j f_j exactly when every S_j is summed over the same fluid particles:
 //! what the grains gain the fluid loses. Both sums gather (each particle writes only its own
-//! value), so a run is bit-identical on any number of threads and ranks.
+//! value), so a run is bit-identical on any number of threads and ranks. (S_j comes from the
+//! pass that interpolates the fluid at the grains, [`super::interpolation`].)
 
 use crate::cross::CrossLists;
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
 use crate::halo::Carried;
-use crate::kernel::Normalised;
+use crate::kernel::{KernelValue, Normalised};
+use crate::lanes::{Lanes, Real};
+use crate::neighbours::Located;
 use crate::particle::Particle;
 use glam::DVec3;
+use rayon::prelude::*;
 
-/// The coupling Shepard sum S_j = Σ_b (m_b/ρ_b) W(r_jb, h_c) at every local grain (in `out`),
-/// over the fluid particles in `lists` (built from `grains` into `fluid` with radius
-/// `K::SUPPORT`·h_c).
-pub fn coupling_shepard<K: Normalised<DVec3>>(
+/// What the reaction reads of a grain: its centre and f_j/S_j (zero for a grain that sees no
+/// fluid), 48 bytes.
+#[derive(Copy, Clone, Debug, Default)]
+pub struct Reacting {
+    /// The centre.
+    pub r: DVec3,
+    /// The coupling force over the coupling Shepard sum, f_j/S_j.
+    pub share: DVec3,
+}
+
+impl Located<DVec3> for Reacting {
+    #[inline(always)]
+    fn position(&self) -> DVec3 {
+        self.r
+    }
+    #[inline(always)]
+    fn smoothing_length(&self) -> f64 {
+        0.0
+    }
+}
+
+/// The reacting grains (owned and ghosts) of `grains` into `out`, with `coupling[j]` the
+/// coupling force f_j (`vector`) and coupling Shepard sum S_j (`scalar`) of grain j in the order
+/// of `grains.all()` (a grain with S_j = 0 sees no fluid and gives nothing back).
+pub fn reacting(
     grains: &ParticleData<DVec3, DemParticle>,
-    fluid: &ParticleData<DVec3, Particle<DVec3>>,
-    lists: &CrossLists<DVec3>,
-    h_c: f64,
-    out: &mut Vec<f64>,
+    coupling: &[Carried<DVec3>],
+    out: &mut Vec<Reacting>,
 ) {
-    grains.gather_cross(fluid, lists, out, |_, _, near| {
-        near.map(|n| n.p.mass / n.p.dens * K::w(n.r, h_c)).sum()
-    });
+    assert_eq!(coupling.len(), grains.all().len(), "one force per grain");
+    out.clear();
+    out.par_extend(
+        grains
+            .all()
+            .par_iter()
+            .zip(coupling.par_iter())
+            .map(|(g, c)| Reacting {
+                r: g.r,
+                share: if c.scalar > 0.0 {
+                    c.vector / c.scalar
+                } else {
+                    DVec3::ZERO
+                },
+            }),
+    );
 }
 
 /// The reaction acceleration a_a = −(1/ρ_a) Σ_j f_j W(r_aj, h_c)/S_j at every local fluid
-/// particle (in `out`), over the grains in `lists` (built from `fluid` into `grains` with radius
-/// `K::SUPPORT`·h_c), with `coupling[j]` the coupling force f_j (`vector`) and Shepard sum S_j
-/// (`scalar`) of grain j in the order of `grains.all()`, ghosts included (a grain with S_j = 0
-/// sees no fluid and gives nothing back).
+/// particle (in `out`), over the [`Reacting`] grains in `lists` (built from `fluid` into the
+/// grains with radius `K::SUPPORT`·h_c).
 pub fn reaction<K: Normalised<DVec3>>(
     fluid: &ParticleData<DVec3, Particle<DVec3>>,
-    grains: &ParticleData<DVec3, DemParticle>,
+    grains: &[Reacting],
     lists: &CrossLists<DVec3>,
-    coupling: &[Carried<DVec3>],
     h_c: f64,
     out: &mut Vec<DVec3>,
 ) {
-    assert_eq!(
-        coupling.len(),
-        grains.all().len(),
-        "one force and Shepard sum per grain"
-    );
+    let kernel = KernelValue::new::<K, DVec3>(h_c);
+    let pad = Reacting::default();
     fluid.gather_cross(grains, lists, out, |_, a, near| {
-        let mut sum = DVec3::ZERO;
-        for g in near {
-            let Carried {
-                vector: f,
-                scalar: s,
-            } = coupling[g.index];
-            if s > 0.0 {
-                sum += f * (K::w(g.r, h_c) / s);
-            }
-        }
-        -sum / a.dens
+        let mut sum = Lanes::<DVec3>::default();
+        near.for_pairs(&pad, |[b0, b1], _, r2| {
+            sum += Lanes::new(b0.share, b1.share) * kernel.w::<K, _>(r2.sqrt());
+        });
+        -sum.sum() / a.dens
     });
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::coupling::interpolation::{fluid_at_grains, fluid_samples};
     use crate::halo::Boundaries;
     use crate::kernel::{KernelShape, Wendland};
     use crate::random::unit_deviate;
@@ -120,8 +145,13 @@ mod tests {
         let (mut to_fluid, mut to_grains) = (CrossLists::default(), CrossLists::default());
         to_fluid.build(&grains, &fluid, reach);
         to_grains.build(&fluid, &grains, reach);
-        let mut shepard = Vec::new();
-        coupling_shepard::<Wendland>(&grains, &fluid, &to_fluid, h_c, &mut shepard);
+        let (mut seen, mut samples) = (Vec::new(), Vec::new());
+        fluid_samples::<Wendland>(&fluid, &mut samples);
+        fluid_at_grains::<Wendland, Wendland>(&grains, &samples, &to_fluid, h_c, &mut seen);
+        let shepard: Vec<f64> = seen
+            .iter()
+            .map(|s| s.expect("every grain is in the fluid").coupling_shepard)
+            .collect();
         assert!(
             shepard.iter().all(|&s| (0.8..1.2).contains(&s)),
             "{shepard:?}"
@@ -139,8 +169,9 @@ mod tests {
             .zip(&shepard)
             .map(|(&vector, &scalar)| Carried { vector, scalar })
             .collect();
-        let mut accel = Vec::new();
-        reaction::<Wendland>(&fluid, &grains, &to_grains, &coupling, h_c, &mut accel);
+        let (mut accel, mut packed) = (Vec::new(), Vec::new());
+        reacting(&grains, &coupling, &mut packed);
+        reaction::<Wendland>(&fluid, &packed, &to_grains, h_c, &mut accel);
         let lost: DVec3 = fluid
             .locals()
             .iter()

@@ -27,9 +27,9 @@
 
 use super::constants::CouplingConstants;
 use super::drag::{sphere_volume, DragLaw};
-use super::interpolation::{fluid_at_grains, FluidAtGrain};
-use super::porosity::porosity;
-use super::reaction::{coupling_shepard, reaction};
+use super::interpolation::{fluid_at_grains, fluid_samples, FluidAtGrain, FluidSample};
+use super::porosity::{porosity, solids, Solid};
+use super::reaction::{reacting, reaction, Reacting};
 use super::scheme::CouplingScheme;
 use crate::cross::CrossLists;
 use crate::data::ParticleData;
@@ -43,6 +43,7 @@ use crate::particle::{Kind, Particle};
 use crate::scheme::Scheme;
 use glam::DVec3;
 use rayon::prelude::*;
+use std::time::Instant;
 
 /// The coupling kernel: Wendland C2, as the seed.
 type CouplingKernel = Wendland;
@@ -68,9 +69,12 @@ pub struct Coupling<C: CouplingScheme, H = NoHooks> {
     to_fluid: CrossLists<DVec3>,
     eps: Vec<f64>,
     seen: Vec<Option<FluidAtGrain>>,
-    shepard: Vec<f64>,
     coupling: Vec<Carried<DVec3>>,
     accel: Vec<DVec3>,
+    /// What each sum reads of the other species, packed.
+    solids: Vec<Solid>,
+    samples: Vec<FluidSample>,
+    reacting: Vec<Reacting>,
     /// The coupling limit on the next timestep.
     limit: f64,
     /// The DEM stage's failure in the last step (hooks cannot return one), taken by
@@ -103,8 +107,9 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
             constants.check(d, density, dem.dem.dt)?;
         }
         // a fluid particle near a face sums the grains within the coupling radius, a grain the
-        // fluid within the coupling radius and the fluid's kernel support
-        let reach = constants.radius;
+        // fluid within the coupling radius and the fluid's kernel support (and the cross
+        // lists' skin)
+        let reach = constants.radius * (1.0 + crate::cross::CROSS_SKIN);
         dem.data.set_ghost_margin(reach);
         dem.data.rebuild()?;
         fluid.set_ghost_margin(reach);
@@ -126,9 +131,11 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
             to_fluid: CrossLists::default(),
             eps: Vec::new(),
             seen: Vec::new(),
-            shepard: Vec::new(),
             coupling: Vec::new(),
             accel: Vec::new(),
+            solids: Vec::new(),
+            samples: Vec::new(),
+            reacting: Vec::new(),
             limit,
             failure: None,
         })
@@ -142,12 +149,14 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
     /// The porosity of every owned fluid particle from the grains as they are now, held at the
     /// floor (the number held, over all ranks, goes to the fluid's globals).
     pub fn update_porosity(&mut self, fluid: &mut ParticleData<DVec3, Particle<DVec3>>) {
+        let t0 = Instant::now();
         let grains = &self.dem.data;
-        self.to_grains.build(fluid, grains, self.constants.radius);
+        self.to_grains.refresh(fluid, grains, self.constants.radius);
         let h_c = self.coupling_length();
+        solids(grains, &mut self.solids);
         let clamped = porosity::<CouplingKernel>(
             fluid,
-            grains,
+            &self.solids,
             &self.to_grains,
             h_c,
             self.constants.floor,
@@ -161,32 +170,42 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
             .par_iter_mut()
             .zip(self.eps.par_iter())
             .for_each(|(p, &e)| p.porosity = e);
+        fluid.globals.timers.coupling += t0.elapsed().as_secs_f64();
     }
 
     /// The coupling forces on the grains and their reaction on the fluid (see the module
     /// documentation): the fluid's owned particles hold their midpoint pressure and viscous
     /// accelerations, and its lists are valid.
     fn couple(&mut self, fluid: &mut ParticleData<DVec3, Particle<DVec3>>) {
+        let t0 = Instant::now();
+        self.couple_untimed(fluid);
+        fluid.globals.timers.coupling += t0.elapsed().as_secs_f64();
+    }
+
+    fn couple_untimed(&mut self, fluid: &mut ParticleData<DVec3, Particle<DVec3>>) {
+        let h_c = self.coupling_length();
         fluid.sync_ghosts();
         let grains = &mut self.dem.data;
         // the forces stage's rebuild may have re-sorted the fluid since the porosity
-        self.to_grains.build(fluid, grains, self.constants.radius);
+        self.to_grains.refresh(fluid, grains, self.constants.radius);
         let hmax = fluid
             .all()
             .iter()
             .map(|p| p.h)
             .fold(f64::MIN_POSITIVE, f64::max);
+        // one radius on every rank, so every rank's lists hold the same pairs
+        let hmax = -fluid.halo().min_all(-hmax);
         let support = <<C::Fluid as Scheme>::Kernel as KernelShape>::SUPPORT;
         let reach = self.constants.radius.max(support * hmax);
-        self.to_fluid.build(grains, fluid, reach);
-        fluid_at_grains::<<C::Fluid as Scheme>::Kernel>(
+        self.to_fluid.refresh(grains, fluid, reach);
+        fluid_samples::<<C::Fluid as Scheme>::Kernel>(fluid, &mut self.samples);
+        fluid_at_grains::<<C::Fluid as Scheme>::Kernel, CouplingKernel>(
             grains,
-            fluid,
+            &self.samples,
             &self.to_fluid,
+            h_c,
             &mut self.seen,
         );
-        let h_c = self.constants.radius / <CouplingKernel as KernelShape>::SUPPORT;
-        coupling_shepard::<CouplingKernel>(grains, fluid, &self.to_fluid, h_c, &mut self.shepard);
         let (drag, fluid_constants) = (self.drag, self.constants.fluid);
         let n = grains.locals().len();
         self.coupling.clear();
@@ -199,9 +218,9 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
         let half = if held { 0.0 } else { 0.5 * fluid.globals.dt };
         let limit = grains.locals_mut()[..n]
             .par_iter_mut()
-            .zip(self.seen.par_iter().zip(self.shepard.par_iter()))
+            .zip(self.seen.par_iter())
             .zip(self.coupling[..n].par_iter_mut())
-            .map(|((g, (seen, &s)), out)| {
+            .map(|((g, seen), out)| {
                 let Some(at) = seen else {
                     g.fluid = DVec3::ZERO;
                     return f64::INFINITY;
@@ -216,7 +235,7 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
                 g.fluid = f / g.mass;
                 *out = Carried {
                     vector: f,
-                    scalar: s,
+                    scalar: at.coupling_shepard,
                 };
                 let a_drag = f_drag.length() / g.mass;
                 if variable && a_drag > 0.0 {
@@ -233,14 +252,8 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
             return;
         }
         grains.sync_carried(&mut self.coupling);
-        reaction::<CouplingKernel>(
-            fluid,
-            grains,
-            &self.to_grains,
-            &self.coupling,
-            h_c,
-            &mut self.accel,
-        );
+        reacting(grains, &self.coupling, &mut self.reacting);
+        reaction::<CouplingKernel>(fluid, &self.reacting, &self.to_grains, h_c, &mut self.accel);
         fluid
             .locals_mut()
             .par_iter_mut()
@@ -328,9 +341,11 @@ impl<C: CouplingScheme, H: CustomSim<DVec3>> CustomSim<DVec3> for Coupling<C, H>
         self.hooks.before_end(data);
     }
     fn after_end(&mut self, data: &mut ParticleData<DVec3>) {
+        let t0 = Instant::now();
         if let Err(e) = self.advance_grains(data.globals.time) {
             self.failure.get_or_insert(e);
         }
+        data.globals.timers.grains += t0.elapsed().as_secs_f64();
         self.hooks.after_end(data);
     }
     fn v_filter(&self, v: DVec3, r: DVec3) -> DVec3 {

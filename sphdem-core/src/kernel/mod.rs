@@ -122,6 +122,34 @@ impl ScaledKernel<f64> {
     }
 }
 
+/// The value W(r, h) = σ_d h^(−d) K(r/h) of a kernel at one smoothing length, its factors
+/// computed once (for sums at a fixed h, or stored with a particle): no division per pair.
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+pub struct KernelValue {
+    /// 1/h.
+    pub inv_h: f64,
+    /// σ_d h^(−d).
+    pub w_scale: f64,
+}
+
+impl KernelValue {
+    /// The factors of kernel `K` in the dimension of `V` at smoothing length `h`.
+    #[inline(always)]
+    pub fn new<K: Normalised<V>, V: Vector>(h: f64) -> Self {
+        let inv_h = 1.0 / h;
+        KernelValue {
+            inv_h,
+            w_scale: K::SIGMA * inv_h.powi(V::NDIM as i32),
+        }
+    }
+
+    /// W(r, h) of kernel `K` (the one the factors were made for), lane by lane.
+    #[inline(always)]
+    pub fn w<K: KernelShape, R: Real>(&self, r: R) -> R {
+        R::splat(self.w_scale) * K::k(r * self.inv_h)
+    }
+}
+
 /// Surface measure of the unit sphere in d dimensions: S_1 = 2, S_2 = 2π, S_3 = 4π.
 pub fn unit_sphere_surface(ndim: usize) -> f64 {
     match ndim {

@@ -1,0 +1,54 @@
+//! The porous block: the fluid starts at rest at its superficial density (ρ̂/ε the hydrostatic
+//! intrinsic density), the grains move as one rigid block once released, and the porosity
+//! stays within [floor, 1].
+
+use glam::DVec3;
+use porous_block::{initial_fluid, Case};
+use sphdem_core::dem::particle::DemParticle;
+use sphdem_core::particle::Particle;
+use sphdem_io::restart::read_restart_all;
+
+#[test]
+fn the_fluid_starts_at_its_superficial_density_at_rest() {
+    let case = Case::default();
+    let column = case.column();
+    let plain = sediment::initial_fluid(&column);
+    let fluid = initial_fluid(&case).unwrap();
+    let inside = fluid.iter().filter(|p| p.porosity < 0.85).count();
+    assert!(inside > 100, "{inside} fluid particles inside the block");
+    for (p, q) in fluid.iter().zip(&plain) {
+        assert!((0.37..=1.0).contains(&p.porosity));
+        // the intrinsic density is the hydrostatic one, the mass the superficial one's
+        assert!((p.dens / p.porosity / q.dens - 1.0).abs() < 1e-14);
+        assert!((p.mass / p.porosity / q.mass - 1.0).abs() < 1e-14);
+    }
+}
+
+#[test]
+fn the_block_moves_rigidly_and_the_porosity_stays_bounded() {
+    let dir = std::env::temp_dir().join(format!("sphdem-block-{}", std::process::id()));
+    let case = Case {
+        maxtime: Some(porous_block::custom_constants::RELEASE_TIME + 0.002),
+        outstep: 14,
+        ..Default::default()
+    };
+    let s = porous_block::sink(&case, &dir).unwrap();
+    assert!(s.samples.iter().all(|(_, v)| *v > 0.0), "it sinks from the release on");
+    let out = dir.join("out").to_string_lossy().into_owned();
+    let grains = read_restart_all::<DVec3, DemParticle>(&format!("{out}Dem"), 14)
+        .unwrap()
+        .particles;
+    assert_eq!(grains.len(), porous_block::grains(&case).len());
+    let v = grains[0].v;
+    assert!(v.z < -1e-3, "the block sinks: {v}");
+    assert!(
+        grains.iter().all(|g| g.v == v),
+        "one velocity for the block"
+    );
+    let fluid = read_restart_all::<DVec3, Particle<DVec3>>(&out, 14)
+        .unwrap()
+        .particles;
+    assert!(fluid.iter().all(|p| (0.37..=1.0).contains(&p.porosity)));
+    assert!(fluid.iter().any(|p| p.porosity < 0.85));
+    let _ = std::fs::remove_dir_all(&dir);
+}
