@@ -58,7 +58,8 @@ impl CouplingConstants {
             ));
         }
         let limit = self.time_step_limit(d, density);
-        if dem_dt.is_nan() || dem_dt > limit {
+        // (a step set to the limit itself passes, whatever the rounding of either)
+        if dem_dt.is_nan() || dem_dt > limit * (1.0 + 1e-12) {
             return bad(format!(
                 "the DEM time step {dem_dt:.4e} s is above the coupling limit τ_p/5 = {limit:.4e} s \
                  (τ_p = ρ_p d²/(18 μ)); use DEM_DT ≤ {limit:.4e} s, e.g. a stiffer spring"
