@@ -33,7 +33,10 @@ fn the_block_moves_rigidly_and_the_porosity_stays_bounded() {
         ..Default::default()
     };
     let s = porous_block::sink(&case, &dir).unwrap();
-    assert!(s.samples.iter().all(|(_, v)| *v > 0.0), "it sinks from the release on");
+    assert!(
+        s.samples.iter().all(|(_, v)| *v > 0.0),
+        "it sinks from the release on"
+    );
     let out = dir.join("out").to_string_lossy().into_owned();
     let grains = read_restart_all::<DVec3, DemParticle>(&format!("{out}Dem"), 14)
         .unwrap()
