@@ -33,6 +33,24 @@ fn moved_by<V: Vector>(then: &[V], now: impl Fn(usize) -> V + Sync) -> f64 {
         .sqrt()
 }
 
+/// `Located` for a packed entry of a cross sum that has a centre `r` and no reach of its own
+/// (the lists' radius is the sum's).
+#[macro_export]
+macro_rules! located_at_centre {
+    ($($t:ty),*) => {$(
+        impl $crate::neighbours::Located<glam::DVec3> for $t {
+            #[inline(always)]
+            fn position(&self) -> glam::DVec3 {
+                self.r
+            }
+            #[inline(always)]
+            fn smoothing_length(&self) -> f64 {
+                0.0
+            }
+        }
+    )*};
+}
+
 /// The skin of the cross lists, as a fraction of their radius.
 pub const CROSS_SKIN: f64 = 0.05;
 

@@ -233,19 +233,9 @@ fn make_dir(dir: &Path) -> Result<(), DriverError> {
     std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))
 }
 
-/// The arguments of `run INIT 0 OUT` for a case the tools set up themselves: from the initial
-/// state, to the project's MAXTIME, over any earlier output, `quiet` without progress lines.
+/// The arguments of `run INIT 0 OUT` for a case the tools set up themselves.
 fn run_from_start(init: &str, out: &str, quiet: bool) -> RunArgs {
-    RunArgs {
-        input: init.into(),
-        step: 0,
-        output: out.into(),
-        maxtime: None,
-        overwrite: true,
-        quiet,
-        base64: false,
-        split: None,
-    }
+    RunArgs::from_start(init, out, quiet)
 }
 
 fn validate(nx: usize, dir: &Path, bound: f64) -> Result<bool, DriverError> {

@@ -28,6 +28,7 @@ use sphdem_core::coupling::scheme::CouplingScheme;
 use sphdem_core::coupling::terminal::di_felice_settling_velocity;
 use sphdem_core::dem::contact::Linear;
 use sphdem_core::dem::particle::DemParticle;
+use sphdem_core::dem::placement::{add_grid_dem_particles_spaced, Grains};
 use sphdem_core::dem::scheme::DemScheme;
 use sphdem_core::kernel::Wendland;
 use sphdem_core::prelude::Particle;
@@ -153,31 +154,20 @@ impl Case {
     }
 }
 
-/// The block: grains on the lattice of `case` from `bottom` up to at most `top`, at rest.
+/// The block: grains on the lattice of `case` from `bottom` up to at most `top`, at rest
+/// (the seed's `addGridDEMparticles` with the lattice's spacing).
 pub fn grains(case: &Case) -> Vec<DemParticle> {
-    let (n, s, _) = case.lattice();
-    let layers = ((case.top - case.bottom) / s).floor() as usize + 1;
-    let mut out = Vec::with_capacity(n * n * layers);
-    for k in 0..layers {
-        for j in 0..n {
-            for i in 0..n {
-                let r = DVec3::new(
-                    (i as f64 + 0.5) * s,
-                    (j as f64 + 0.5) * s,
-                    case.bottom + k as f64 * s,
-                );
-                let tag = out.len() as u64 + 1;
-                out.push(DemParticle::sphere(
-                    tag,
-                    r,
-                    DVec3::ZERO,
-                    DEM_RADIUS,
-                    DEM_DENS,
-                ));
-            }
-        }
-    }
-    out
+    let (_, s, _) = case.lattice();
+    let kind = Grains {
+        radius: DEM_RADIUS,
+        density: DEM_DENS,
+        first_tag: 1,
+    };
+    let (min, max) = (
+        DVec3::new(0.0, 0.0, case.bottom - 0.5 * s),
+        DVec3::new(L, L, case.top + 0.5 * s),
+    );
+    add_grid_dem_particles_spaced(&kind, min, max, s)
 }
 
 /// The fluid at rest around the block: the column's water, each particle at its superficial
@@ -255,16 +245,7 @@ pub fn sink(case: &Case, dir: &Path) -> Result<Sinking, DriverError> {
         },
         case,
     )?;
-    let args = RunArgs {
-        input: init,
-        step: 0,
-        output: out.clone(),
-        maxtime: None,
-        overwrite: true,
-        quiet: true,
-        base64: false,
-        split: None,
-    };
+    let args = RunArgs::from_start(&init, &out, true);
     let report = run_coupled(
         &args,
         sediment::walls(),

@@ -316,6 +316,50 @@ pub struct Settling {
     pub seconds: f64,
 }
 
+impl Case {
+    /// Check the values, one line each.
+    pub fn check(&self) -> Result<(), DriverError> {
+        let top = RMAX[2] - DEM_RADIUS;
+        let bad = |m: String| Err(DriverError::Usage(m));
+        if self.nx < 6 {
+            return bad(format!(
+                "--nx {} is too small: use at least 6 fluid particles across the column",
+                self.nx
+            ));
+        }
+        if !(self.height > DEM_RADIUS && self.height < top) {
+            return bad(format!(
+                "--height {} puts the grain outside the column; use a height in (R, 2L − R) = \
+                 ({DEM_RADIUS}, {top})",
+                self.height
+            ));
+        }
+        if !(self.release >= 0.0 && self.release < self.maxtime()) {
+            return bad(format!(
+                "--release {} must lie in [0, MAXTIME = {})",
+                self.release,
+                self.maxtime()
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Check `case` and write its initial files (the fluid's and the grain's) under the name of
+/// `args`.
+pub fn setup(args: &SetupArgs, case: &Case) -> Result<(), DriverError> {
+    case.check()?;
+    write_coupled_initial::<Grain>(
+        args,
+        initial_fluid(case),
+        params(case),
+        grains(case),
+        grain_box(case),
+        dem_params(case.fluid),
+        walls(),
+    )
+}
+
 /// Set up and run `case` with the coupling `C` in `dir` (files `sediment*`, and the run's
 /// `out*`); returns the run's base name and report.
 pub fn setup_and_run<C: CouplingScheme<Dem = Grain>>(
@@ -329,29 +373,14 @@ where
         .map_err(|e| DriverError::Usage(format!("{}: {e}", dir.display())))?;
     let init = dir.join("sediment").to_string_lossy().into_owned();
     let out = dir.join("out").to_string_lossy().into_owned();
-    let setup = SetupArgs {
-        name: init.clone(),
-        force: true,
-    };
-    write_coupled_initial::<Grain>(
-        &setup,
-        initial_fluid(case),
-        params(case),
-        grains(case),
-        grain_box(case),
-        dem_params(case.fluid),
-        walls(),
+    setup(
+        &SetupArgs {
+            name: init.clone(),
+            force: true,
+        },
+        case,
     )?;
-    let args = RunArgs {
-        input: init,
-        step: 0,
-        output: out.clone(),
-        maxtime: None,
-        overwrite: true,
-        quiet: true,
-        base64: false,
-        split: None,
-    };
+    let args = RunArgs::from_start(&init, &out, true);
     let report = run_coupled(&args, walls(), coupling::<C>)?;
     Ok((out, report))
 }

@@ -20,10 +20,10 @@ fn case(fluid: FluidName) -> Case {
     }
 }
 
-#[test]
-fn two_way_di_felice_in_water_within_one_percent() {
-    let dir = fresh_dir("water");
-    let s = settle::<SedimentWith<DiFelice, false>>(&case(FluidName::Water), &dir).unwrap();
+/// The grain in `fluid`, two-way with Di Felice drag: terminal and transient within 1 %.
+fn two_way_di_felice_within_one_percent(fluid: FluidName, name: &str) {
+    let dir = fresh_dir(name);
+    let s = settle::<SedimentWith<DiFelice, false>>(&case(fluid), &dir).unwrap();
     assert!(
         s.terminal_error.abs() < 0.01,
         "terminal {:+.3e}",
@@ -38,20 +38,13 @@ fn two_way_di_felice_in_water_within_one_percent() {
 }
 
 #[test]
+fn two_way_di_felice_in_water_within_one_percent() {
+    two_way_di_felice_within_one_percent(FluidName::Water, "water");
+}
+
+#[test]
 fn two_way_di_felice_in_water_glycerol_within_one_percent() {
-    let dir = fresh_dir("glycerol");
-    let s = settle::<SedimentWith<DiFelice, false>>(&case(FluidName::Glycerol), &dir).unwrap();
-    assert!(
-        s.terminal_error.abs() < 0.01,
-        "terminal {:+.3e}",
-        s.terminal_error
-    );
-    assert!(
-        s.transient_error < 0.01,
-        "transient {:.3e}",
-        s.transient_error
-    );
-    let _ = std::fs::remove_dir_all(&dir);
+    two_way_di_felice_within_one_percent(FluidName::Glycerol, "glycerol");
 }
 
 #[test]

@@ -13,7 +13,6 @@ use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
 use crate::kernel::{KernelValue, Normalised};
 use crate::lanes::{F64x2, Real};
-use crate::neighbours::Located;
 use crate::particle::Particle;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -31,16 +30,7 @@ pub struct Solid {
     pub volume: f64,
 }
 
-impl Located<DVec3> for Solid {
-    #[inline(always)]
-    fn position(&self) -> DVec3 {
-        self.r
-    }
-    #[inline(always)]
-    fn smoothing_length(&self) -> f64 {
-        0.0
-    }
-}
+crate::located_at_centre!(Solid);
 
 /// The solids of all grains (owned and ghosts) of `grains`, in their order, into `out`.
 pub fn solids(grains: &ParticleData<DVec3, DemParticle>, out: &mut Vec<Solid>) {

@@ -16,7 +16,6 @@ use crate::dem::particle::DemParticle;
 use crate::halo::Carried;
 use crate::kernel::{KernelValue, Normalised};
 use crate::lanes::{Lanes, Real};
-use crate::neighbours::Located;
 use crate::particle::Particle;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -31,16 +30,7 @@ pub struct Reacting {
     pub share: DVec3,
 }
 
-impl Located<DVec3> for Reacting {
-    #[inline(always)]
-    fn position(&self) -> DVec3 {
-        self.r
-    }
-    #[inline(always)]
-    fn smoothing_length(&self) -> f64 {
-        0.0
-    }
-}
+crate::located_at_centre!(Reacting);
 
 /// The reacting grains (owned and ghosts) of `grains` into `out`, with `coupling[j]` the
 /// coupling force f_j (`vector`) and coupling Shepard sum S_j (`scalar`) of grain j in the order

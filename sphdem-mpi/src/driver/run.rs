@@ -49,6 +49,24 @@ pub struct RunArgs {
     pub split: Option<Vec<usize>>,
 }
 
+impl RunArgs {
+    /// The arguments of `run INPUT 0 OUTPUT` for a case a program sets up itself: from the
+    /// initial state to MAXTIME, over any earlier run called OUTPUT, `quiet` without progress
+    /// lines.
+    pub fn from_start(input: &str, output: &str, quiet: bool) -> Self {
+        RunArgs {
+            input: input.into(),
+            step: 0,
+            output: output.into(),
+            maxtime: None,
+            overwrite: true,
+            quiet,
+            base64: false,
+            split: None,
+        }
+    }
+}
+
 /// What a finished run reports.
 #[derive(Clone, Debug)]
 pub struct RunReport {
