@@ -34,7 +34,7 @@ use sphdem_core::kernel::Wendland;
 use sphdem_core::prelude::Particle;
 use sphdem_io::restart::read_restart_all;
 use sphdem_mpi::driver::{
-    grains_base, run_coupled, write_coupled_initial, DriverError, RunArgs, RunReport, SetupArgs,
+    grains_base, run_coupled, write_coupled_initial, DriverError, RunReport, SetupArgs,
 };
 use std::path::Path;
 
@@ -234,18 +234,7 @@ pub struct Sinking {
 
 /// Set up and run `case` in `dir` (files `block*`, `out*`) and measure the block's speed.
 pub fn sink(case: &Case, dir: &Path) -> Result<Sinking, DriverError> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| DriverError::Usage(format!("{}: {e}", dir.display())))?;
-    let init = dir.join("block").to_string_lossy().into_owned();
-    let out = dir.join("out").to_string_lossy().into_owned();
-    setup(
-        &SetupArgs {
-            name: init.clone(),
-            force: true,
-        },
-        case,
-    )?;
-    let args = RunArgs::from_start(&init, &out, true);
+    let (args, out) = sediment::set_up_in(dir, "block", |a| setup(a, case))?;
     let report = run_coupled(
         &args,
         sediment::walls(),

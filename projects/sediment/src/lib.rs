@@ -360,6 +360,25 @@ pub fn setup(args: &SetupArgs, case: &Case) -> Result<(), DriverError> {
     )
 }
 
+/// Make `dir`, write a case's initial files there as `name` with `write` (over any earlier
+/// ones), and return the arguments that run it quietly from the start into `dir/out`, and that
+/// base name.
+pub fn set_up_in(
+    dir: &Path,
+    name: &str,
+    write: impl FnOnce(&SetupArgs) -> Result<(), DriverError>,
+) -> Result<(RunArgs, String), DriverError> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| DriverError::Usage(format!("{}: {e}", dir.display())))?;
+    let init = dir.join(name).to_string_lossy().into_owned();
+    let out = dir.join("out").to_string_lossy().into_owned();
+    write(&SetupArgs {
+        name: init.clone(),
+        force: true,
+    })?;
+    Ok((RunArgs::from_start(&init, &out, true), out))
+}
+
 /// Set up and run `case` with the coupling `C` in `dir` (files `sediment*`, and the run's
 /// `out*`); returns the run's base name and report.
 pub fn setup_and_run<C: CouplingScheme<Dem = Grain>>(
@@ -369,18 +388,7 @@ pub fn setup_and_run<C: CouplingScheme<Dem = Grain>>(
 where
     C::Drag: Default,
 {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| DriverError::Usage(format!("{}: {e}", dir.display())))?;
-    let init = dir.join("sediment").to_string_lossy().into_owned();
-    let out = dir.join("out").to_string_lossy().into_owned();
-    setup(
-        &SetupArgs {
-            name: init.clone(),
-            force: true,
-        },
-        case,
-    )?;
-    let args = RunArgs::from_start(&init, &out, true);
+    let (args, out) = set_up_in(dir, "sediment", |a| setup(a, case))?;
     let report = run_coupled(&args, walls(), coupling::<C>)?;
     Ok((out, report))
 }
