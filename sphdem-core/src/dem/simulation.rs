@@ -631,7 +631,7 @@ impl<S: DemScheme> DemSimulation<S> {
             .enumerate()
             .map(|(i, (m, (b, p)))| {
                 if !S::FIXED_DEM && b.iam == Kind::Dem {
-                    m.v += (m.f + fluid_acceleration::<S>(fluid, i)) * half;
+                    m.v += kick_acceleration::<S>(m.f, fluid, i) * half;
                     m.omega += m.torque * half;
                     m.r += m.v * dt;
                 }
@@ -652,7 +652,7 @@ impl<S: DemScheme> DemSimulation<S> {
             .par_iter_mut()
             .zip(bodies.par_iter())
             .enumerate()
-            .map(|(i, (m, b))| second_half_kick::<S>(m, b, fluid_acceleration::<S>(fluid, i), half))
+            .map(|(i, (m, b))| second_half_kick::<S>(m, b, fluid, i, half))
             .reduce(|| true, |a, b| a && b)
     }
 
@@ -695,13 +695,7 @@ impl<S: DemScheme> DemSimulation<S> {
                     sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
                 }
                 let overflow = sum.finish::<S>(motion, &bodies[i], gravity).then_some(i);
-                let sound = !kick
-                    || second_half_kick::<S>(
-                        motion,
-                        &bodies[i],
-                        fluid_acceleration::<S>(fluid, i),
-                        half,
-                    );
+                let sound = !kick || second_half_kick::<S>(motion, &bodies[i], fluid, i, half);
                 (overflow, sound)
             })
             .reduce(
@@ -770,23 +764,29 @@ fn block_mean<'a>(
     DVec3::new(sum[0], sum[1], sum[2]) / sum[3]
 }
 
-/// The acceleration from the fluid of owned grain `i` (zero, and nothing read, unless
-/// `COUPLED`).
+/// The acceleration a kick applies to owned grain `i` of contact and body acceleration `f`:
+/// `f`, and with `COUPLED` the fluid's on top (nothing read or added otherwise).
 #[inline(always)]
-fn fluid_acceleration<S: DemScheme>(fluid: &[DVec3], i: usize) -> DVec3 {
+fn kick_acceleration<S: DemScheme>(f: DVec3, fluid: &[DVec3], i: usize) -> DVec3 {
     if S::COUPLED {
-        fluid[i]
+        f + fluid[i]
     } else {
-        DVec3::ZERO
+        f
     }
 }
 
-/// The second half kick of one grain (a moving one: v ← v + (Δt/2)(a + a_fluid),
+/// The second half kick of owned grain `i` (a moving one: v ← v + (Δt/2)(a + a_fluid),
 /// ω ← ω + (Δt/2) α, `half` = Δt/2). Returns true if its motion is finite.
 #[inline(always)]
-fn second_half_kick<S: DemScheme>(m: &mut DemMotion, b: &Body, fluid: DVec3, half: f64) -> bool {
+fn second_half_kick<S: DemScheme>(
+    m: &mut DemMotion,
+    b: &Body,
+    fluid: &[DVec3],
+    i: usize,
+    half: f64,
+) -> bool {
     if !S::FIXED_DEM && b.iam == Kind::Dem {
-        m.v += (m.f + fluid) * half;
+        m.v += kick_acceleration::<S>(m.f, fluid, i) * half;
         m.omega += m.torque * half;
     }
     m.r.is_finite() && m.v.is_finite() && m.omega.is_finite() && m.f.is_finite()
