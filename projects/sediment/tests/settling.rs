@@ -1,7 +1,9 @@
 //! The settling grain against its analytic solutions at NX = 10 (dx = 4 d), as an experiment
 //! measures it: the grain's own velocity, released in a column that has settled. And a grain
 //! dropped from above the free surface: free fall while it is out of the fluid (not coupled),
-//! then in the fluid it settles, and nothing is lost.
+//! then in the fluid it settles, and nothing is lost. (Runs in this process: an `mpi` build,
+//! which initialises MPI once per process, runs the binaries instead, `tests/mpi.rs`.)
+#![cfg(not(feature = "mpi"))]
 
 use sediment::{settle, Case, FluidName, SedimentWith};
 use sphdem_core::coupling::drag::{DiFelice, Stokes};
