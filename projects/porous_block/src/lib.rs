@@ -244,9 +244,9 @@ pub fn sink(case: &Case, dir: &Path) -> Result<Sinking, DriverError> {
     let mut samples = Vec::new();
     let mut last = (0.0, 0.0);
     for (k, &t) in times.iter().enumerate().filter(|(_, t)| **t > RELEASE_TIME) {
-        let grains = read_restart_or_output(&grains_base(&out), k as u64)?;
-        samples.push((t - RELEASE_TIME, -grains.0));
-        last = (grains.1, grains.2);
+        let (vz, lowest, highest) = block_at(&grains_base(&out), k as u64)?;
+        samples.push((t - RELEASE_TIME, -vz));
+        last = (lowest, highest);
     }
     if samples.len() < 4 {
         return Err(DriverError::Usage(format!(
@@ -274,7 +274,7 @@ pub fn sink(case: &Case, dir: &Path) -> Result<Sinking, DriverError> {
 
 /// The block's vertical velocity and its lowest and highest grain at output `k` of the grains'
 /// run `base` (every grain moves alike).
-fn read_restart_or_output(base: &str, k: u64) -> Result<(f64, f64, f64), DriverError> {
+fn block_at(base: &str, k: u64) -> Result<(f64, f64, f64), DriverError> {
     let path = sphdem_io::naming::output_vtu(base, k, 0);
     let vtu = sphdem_io::vtk::Vtu::read(&path)?;
     let bad = || DriverError::Usage(format!("{}: no grains", path.display()));
