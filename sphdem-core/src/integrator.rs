@@ -281,7 +281,8 @@ impl<S: Scheme> Simulation<S> {
             q.press = tait_pressure(intrinsic, prb, refd, gamma)
         });
         let mut states = std::mem::take(&mut self.force_states);
-        self.data.pack(&mut states, ForceState::of);
+        self.data
+            .pack(&mut states, |p| ForceState::of(p, S::LIQ_DEM));
         self.hold_near_lists(&states);
         let mut forces = std::mem::take(&mut self.forces);
         if equal_smoothing_lengths(&states) {
@@ -365,7 +366,16 @@ impl<S: Scheme> Simulation<S> {
                     } else {
                         None
                     };
-                    fp += pressure_term(&pr, b.mass, a2.pdr2, b.pdr2, anticlumping);
+                    fp += pressure_term(
+                        &pr,
+                        b.mass,
+                        a2.pressure,
+                        b.pressure,
+                        a2.dens,
+                        b.dens,
+                        S::LIQ_DEM,
+                        anticlumping,
+                    );
                     let (accel, v) = S::Viscosity::accel(&pr, a2.dens, b.dens, b.mass, &visc);
                     fv += accel;
                     // the neighbours among the candidates (the others add zero to the forces)

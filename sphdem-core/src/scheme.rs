@@ -24,7 +24,8 @@ pub trait Scheme: Send + Sync + 'static {
     /// `LIQ_DEM`: the fluid in superficial-density form (seed section 6.2.2; Robinson et al.
     /// 2014, `coupling-and-dem.md` §1.1): `dens` holds ρ̂ = ερ, whose continuity and momentum
     /// equations are the plain SPH ones, and the pressure comes from the intrinsic density
-    /// ρ = ρ̂/ε, with ε each particle's `porosity`.
+    /// ρ = ρ̂/ε, with ε each particle's `porosity`. The pressure force takes the density-ratio
+    /// form (P_a + P_b)/(ρ̂_a ρ̂_b), stable where ε varies ([`crate::sph::pressure`]).
     const LIQ_DEM: bool = false;
     /// TIME_OVERIDE / START_TIME: the time a run starts from, instead of the restart's.
     const TIME_OVERIDE: Option<f64> = None;

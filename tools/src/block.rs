@@ -31,9 +31,11 @@ pub fn validate(case: &Case, dir: &Path, bound: f64) -> Result<bool, DriverError
     }
     let png = dir.join("porous_block_velocity.png");
     let samples: Vec<(f64, f64, f64)> = s_run.samples.iter().map(|&(t, v)| (t, v, v_ref)).collect();
-    figures::sediment(
+    figures::measured_against(
         &png,
         &format!("Porous block, ε = {eps:.3}, {name}, NX = {}", case.nx),
+        ["time after release (ms)", "block velocity (mm/s)"],
+        ["Di Felice, ε^(1+χ)", "sphdem block"],
         &samples,
     )?;
     let error = s_run.terminal / v_ref - 1.0;

@@ -279,22 +279,25 @@ pub fn poiseuille(
     single(path, title, &chart)
 }
 
-/// `validate sediment`: the grain's settling speed against the analytic transient
-/// (`samples`: time after release, measured and analytic speed).
-pub fn sediment(path: &Path, title: &str, samples: &[(f64, f64, f64)]) -> Result<(), DriverError> {
-    let ms = |v: f64| 1e3 * v;
-    let measured = samples.iter().map(|s| (ms(s.0), ms(s.1))).collect();
-    let analytic = samples.iter().map(|s| (ms(s.0), ms(s.2))).collect();
+/// A measured quantity against its reference over time, in milli-units on both axes
+/// (`samples`: time, measured, reference; `axes`: the x and y labels; `names`: the reference's
+/// and the measurement's legend): the settling grain of `validate sediment`, the porous block,
+/// the flow through the fixed bed.
+pub fn measured_against(
+    path: &Path,
+    title: &str,
+    axes: [&str; 2],
+    names: [&str; 2],
+    samples: &[(f64, f64, f64)],
+) -> Result<(), DriverError> {
+    let milli = |v: f64| 1e3 * v;
+    let measured = samples.iter().map(|s| (milli(s.0), milli(s.1))).collect();
+    let reference = samples.iter().map(|s| (milli(s.0), milli(s.2))).collect();
     let curves = vec![
-        Curve::new("analytic", analytic, RGBColor(0, 0, 0), Mark::Dashed),
-        Curve::new("sphdem grain", measured, PALETTE[0], Mark::LineDots),
+        Curve::new(names[0], reference, RGBColor(0, 0, 0), Mark::Dashed),
+        Curve::new(names[1], measured, PALETTE[0], Mark::LineDots),
     ];
-    let chart = LineChart::fitted(
-        "time after release (ms)",
-        "settling velocity (mm/s)",
-        (false, false),
-        curves,
-    );
+    let chart = LineChart::fitted(axes[0], axes[1], (false, false), curves);
     single(path, title, &chart)
 }
 

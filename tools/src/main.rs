@@ -13,6 +13,7 @@
 //!
 //! Every command that measures writes a PNG picture of what it measured (see `figures`).
 
+mod bed;
 mod block;
 mod compare;
 mod dem;
@@ -69,6 +70,9 @@ enum CaseName {
     /// A rigid porous block settling through a closed column (projects/porous_block; validate)
     #[value(name = "porous_block")]
     PorousBlock,
+    /// Water driven through a fixed periodic bed: Ergun and Darcy (projects/ergun; validate)
+    #[value(name = "ergun")]
+    Ergun,
 }
 
 /// Codes `compare` can run.
@@ -86,7 +90,7 @@ enum Command {
         /// The case
         case: CaseName,
         /// Particles per side (taylor_green: default 50; sediment: fluid particles across the
-        /// column, default 10)
+        /// column, default 10; porous_block: 20; ergun: across the box, 10)
         #[arg(long)]
         nx: Option<usize>,
         /// Directory for the run's files and the plot
@@ -103,9 +107,16 @@ enum Command {
         /// Drag law and coupling (sediment)
         #[arg(long, value_enum, default_value = "di-felice")]
         model: sedimentation::Model,
-        /// The block's porosity (porous_block)
+        /// The block's or the bed's porosity (porous_block, ergun)
         #[arg(long, default_value_t = porous_block::custom_constants::POROSITY)]
         porosity: f64,
+        /// The homogeneous block in a periodic cube, measured by its superficial slip
+        /// (porous_block)
+        #[arg(long)]
+        periodic: bool,
+        /// Target Reynolds number of the superficial velocity (ergun)
+        #[arg(long, default_value_t = ergun::custom_constants::RE)]
+        re: f64,
         /// Lowest and highest lattice planes of the block (porous_block; m)
         #[arg(long, value_delimiter = ',', value_name = "BOTTOM,TOP")]
         block: Option<Vec<f64>>,
@@ -635,15 +646,29 @@ fn main() {
             fluid,
             model,
             porosity,
+            re,
+            periodic,
             block: planes,
         } => match case {
+            CaseName::Ergun => {
+                let defaults = ergun::Case::default();
+                let c = ergun::Case {
+                    re: *re,
+                    porosity: *porosity,
+                    nx: nx.unwrap_or(defaults.nx),
+                    ..defaults
+                };
+                bed::validate(&c, dir, bound.unwrap_or(0.02))
+            }
             CaseName::PorousBlock => {
+                let defaults = porous_block::Case::default();
                 let mut c = porous_block::Case {
                     porosity: *porosity,
-                    nx: nx.unwrap_or(::sediment::custom_constants::NX),
-                    fluid: fluid.unwrap_or(::sediment::FluidName::Water),
-                    ..Default::default()
+                    nx: nx.unwrap_or(defaults.nx),
+                    fluid: fluid.unwrap_or(defaults.fluid),
+                    ..defaults
                 };
+                c.periodic = *periodic;
                 if let Some([bottom, top]) = planes.as_deref() {
                     (c.bottom, c.top) = (*bottom, *top);
                 }
@@ -692,7 +717,8 @@ fn main() {
             | CaseName::DemBounce
             | CaseName::DemImpacts
             | CaseName::Sediment
-            | CaseName::PorousBlock => Err(DriverError::Usage(format!(
+            | CaseName::PorousBlock
+            | CaseName::Ergun => Err(DriverError::Usage(format!(
                 "{} is a validation case: use `sphdem validate {}`",
                 case.name(),
                 case.name()

@@ -57,9 +57,11 @@ pub fn validate(
         );
     }
     let png = dir.join("sediment_velocity.png");
-    figures::sediment(
+    figures::measured_against(
         &png,
         &format!("One grain settling in {name}, NX = {nx}, {model:?}"),
+        ["time after release (ms)", "settling velocity (mm/s)"],
+        ["analytic", "sphdem grain"],
         &s.samples,
     )?;
     println!("   plot: {}", png.display());

@@ -20,17 +20,17 @@ pub mod custom_constants;
 
 use custom_constants::*;
 use glam::DVec3;
-use sediment::custom_constants::{DEM_DENS, DEM_RADIUS, L, POROSITY_FLOOR};
+use sediment::custom_constants::{DEM_DENS, DEM_RADIUS, L};
 use sediment::{Column, FluidName};
 use sphdem_core::coupling::drag::DragLaw;
-use sphdem_core::coupling::porosity::porosity_of;
 use sphdem_core::coupling::scheme::CouplingScheme;
 use sphdem_core::coupling::terminal::di_felice_settling_velocity;
 use sphdem_core::dem::contact::Linear;
 use sphdem_core::dem::particle::DemParticle;
-use sphdem_core::dem::placement::{add_grid_dem_particles_spaced, Grains};
+use sphdem_core::dem::placement::{add_grid_dem_particles_spaced, fitted_lattice, Grains};
 use sphdem_core::dem::scheme::DemScheme;
-use sphdem_core::kernel::Wendland;
+use sphdem_core::dem::wall::Wall;
+use sphdem_core::params::Params;
 use sphdem_core::prelude::Particle;
 use sphdem_io::restart::read_restart_all;
 use sphdem_mpi::driver::{
@@ -74,7 +74,7 @@ pub struct Case {
     #[arg(long, default_value_t = POROSITY)]
     pub porosity: f64,
     /// Fluid particles across L
-    #[arg(long, default_value_t = sediment::custom_constants::NX)]
+    #[arg(long, default_value_t = NX)]
     pub nx: usize,
     /// The fluid
     #[arg(long, value_enum, default_value_t = FluidName::Water)]
@@ -85,6 +85,11 @@ pub struct Case {
     /// Highest lattice plane, at most (m)
     #[arg(long, default_value_t = TOP)]
     pub top: f64,
+    /// The homogeneous block instead: grains and fluid filling a periodic cube L³, the mixture's
+    /// weight carried by a pressure drop across the periodic z faces (DENS_DROP); the measure is
+    /// the superficial slip, which has no faces to feel
+    #[arg(long)]
+    pub periodic: bool,
     /// End time (s); by default the release time plus SETTLING_TIME
     #[arg(long)]
     pub maxtime: Option<f64>,
@@ -97,10 +102,11 @@ impl Default for Case {
     fn default() -> Self {
         Case {
             porosity: POROSITY,
-            nx: sediment::custom_constants::NX,
+            nx: NX,
             fluid: FluidName::Water,
             bottom: BOTTOM,
             top: TOP,
+            periodic: false,
             maxtime: None,
             outstep: OUTSTEP,
         }
@@ -113,22 +119,56 @@ impl Case {
         sediment::Case {
             nx: self.nx,
             fluid: self.fluid,
-            maxtime: Some(self.maxtime.unwrap_or(RELEASE_TIME + SETTLING_TIME)),
+            maxtime: Some(self.maxtime.unwrap_or(self.release() + SETTLING_TIME)),
             outstep: self.outstep,
-            release: RELEASE_TIME,
+            release: self.release(),
             ..Default::default()
         }
+    }
+
+    /// The release time: RELEASE_TIME in the column; 0 in the periodic cube, which starts in
+    /// the pressure gradient of the mixture's weight.
+    pub fn release(&self) -> f64 {
+        if self.periodic {
+            0.0
+        } else {
+            RELEASE_TIME
+        }
+    }
+
+    /// The fluid's parameters: the column's; or the periodic cube L³ with the DENS_DROP of the
+    /// mixture's weight ρ_m g L, ρ_m = ερ_f + (1 − ε)ρ_p.
+    pub fn params(&self) -> Params {
+        let column = sediment::params(&self.column());
+        if !self.periodic {
+            return column;
+        }
+        let cube = Params {
+            rmax: [L; 3],
+            periodic: [true; 3],
+            ghost: [0; 6],
+            ..column
+        };
+        let eps = self.lattice().2;
+        let jump = sediment::density_jump(&cube, eps, self.mixture_weight() * L);
+        Params {
+            dens_drop: [0.0, 0.0, jump],
+            ..cube
+        }
+    }
+
+    /// The mixture's weight per volume ρ_m g.
+    fn mixture_weight(&self) -> f64 {
+        let eps = self.lattice().2;
+        (eps * self.fluid.fluid().density + (1.0 - eps) * DEM_DENS)
+            * sediment::custom_constants::GRAVITY.length()
     }
 
     /// The lattice: n × n columns of spacing L/n across the box, n the whole number nearest
     /// to L over the spacing d (π/(6(1 − ε)))^(1/3) of the nominal porosity; and the block's
     /// actual porosity 1 − (π/6) d³/s³.
     pub fn lattice(&self) -> (usize, f64, f64) {
-        let d = 2.0 * DEM_RADIUS;
-        let s = d * (std::f64::consts::PI / (6.0 * (1.0 - self.porosity))).cbrt();
-        let n = (L / s).round().max(1.0) as usize;
-        let s = L / n as f64;
-        (n, s, 1.0 - std::f64::consts::PI / 6.0 * (d / s).powi(3))
+        fitted_lattice(&grain_kind(), L, self.porosity)
     }
 
     /// Check the values, one line each.
@@ -141,7 +181,9 @@ impl Case {
             ));
         }
         let depth = sediment::custom_constants::DEPTH;
-        if !(self.bottom > DEM_RADIUS && self.top > self.bottom && self.top < depth - DEM_RADIUS) {
+        let planes_fit =
+            self.bottom > DEM_RADIUS && self.top > self.bottom && self.top < depth - DEM_RADIUS;
+        if !self.periodic && !planes_fit {
             return bad(format!(
                 "--bottom {} and --top {} must satisfy R < bottom < top < {} (the fluid's depth \
                  less R)",
@@ -158,52 +200,67 @@ impl Case {
 /// (the seed's `addGridDEMparticles` with the lattice's spacing).
 pub fn grains(case: &Case) -> Vec<DemParticle> {
     let (_, s, _) = case.lattice();
-    let kind = Grains {
+    let (min, max) = if case.periodic {
+        (DVec3::ZERO, DVec3::splat(L))
+    } else {
+        (
+            DVec3::new(0.0, 0.0, case.bottom - 0.5 * s),
+            DVec3::new(L, L, case.top + 0.5 * s),
+        )
+    };
+    add_grid_dem_particles_spaced(&grain_kind(), min, max, s)
+}
+
+/// The block's grains: the paper's, tagged from 1.
+fn grain_kind() -> Grains {
+    Grains {
         radius: DEM_RADIUS,
         density: DEM_DENS,
         first_tag: 1,
-    };
-    let (min, max) = (
-        DVec3::new(0.0, 0.0, case.bottom - 0.5 * s),
-        DVec3::new(L, L, case.top + 0.5 * s),
-    );
-    add_grid_dem_particles_spaced(&kind, min, max, s)
+    }
 }
 
-/// The fluid at rest around the block: the column's water, each particle at its superficial
-/// density ρ̂ = ερ and mass ρ̂ PSEP³, with ε from the grains.
+/// The fluid at rest around the block: the column's water (or, periodic, the cube's fluid in
+/// the pressure gradient of the mixture's weight, P = ρ_m g (L/2 − z)), at its superficial
+/// density among the grains.
 pub fn initial_fluid(case: &Case) -> Result<Vec<Particle<DVec3>>, DriverError> {
-    let column = case.column();
-    let params = sediment::params(&column);
-    let mut fluid = sediment::initial_fluid(&column);
-    let radius = sediment::custom_constants::COUPLING_RADIUS_OVER_H * params.hfac * params.psep;
-    let eps = porosity_of::<Wendland>(
-        &fluid,
-        &grains(case),
-        params.boundaries(),
-        radius,
-        POROSITY_FLOOR,
-    )?;
-    for (p, e) in fluid.iter_mut().zip(eps) {
-        p.porosity = e;
-        p.dens *= e;
-        p.mass *= e;
-    }
+    let params = case.params();
+    let mut fluid = if case.periodic {
+        let weight = case.mixture_weight();
+        sediment::fluid_lattice([case.nx; 3], &params, |r| weight * (0.5 * L - r.z))
+    } else {
+        sediment::initial_fluid(&case.column())
+    };
+    sediment::at_superficial_density(&mut fluid, &grains(case), &params)?;
     Ok(fluid)
+}
+
+/// The grains' walls for the fluid's parameters `params`: the floor, unless the box is periodic
+/// in z.
+pub fn walls(params: &Params) -> Vec<Wall> {
+    if params.periodic[2] {
+        Vec::new()
+    } else {
+        sediment::walls()
+    }
 }
 
 /// Write the initial files of `case` under the name of `args`.
 pub fn setup(args: &SetupArgs, case: &Case) -> Result<(), DriverError> {
     case.check()?;
-    let column = case.column();
+    let params = case.params();
+    let dem_box = Params {
+        ghost: [0; 6],
+        ..params.clone()
+    };
     write_coupled_initial::<Block>(
         args,
         initial_fluid(case)?,
-        sediment::params(&column),
+        params.clone(),
         grains(case),
-        sediment::grain_box(&column),
+        dem_box,
         sediment::dem_params(case.fluid),
-        sediment::walls(),
+        walls(&params),
     )
 }
 
@@ -221,9 +278,10 @@ pub fn reference_velocity(case: &Case, eps: f64) -> f64 {
 
 /// A block run, measured.
 pub struct Sinking {
-    /// Time after the release and the block's speed (downwards), at each output after it.
+    /// Time after the release and the block's speed (downwards; periodic: the superficial slip
+    /// ε(v − ū) of the block through the fluid), at each output after it.
     pub samples: Vec<(f64, f64)>,
-    /// The block's terminal speed (mean over the last quarter of the samples).
+    /// The block's terminal speed: the [`steady_value`] of the second half of the samples.
     pub terminal: f64,
     /// The mean porosity the fluid sees inside the block (between its lowest and highest
     /// lattice planes), at the last output.
@@ -235,17 +293,18 @@ pub struct Sinking {
 /// Set up and run `case` in `dir` (files `block*`, `out*`) and measure the block's speed.
 pub fn sink(case: &Case, dir: &Path) -> Result<Sinking, DriverError> {
     let (args, out) = sediment::set_up_in(dir, "block", |a| setup(a, case))?;
-    let report = run_coupled(
-        &args,
-        sediment::walls(),
-        sediment::coupling::<BlockScene<Drag>>,
-    )?;
+    let report = run_coupled(&args, walls, sediment::coupling::<BlockScene<Drag>>)?;
     let times = sediment::output_times(&out)?;
-    let mut samples = Vec::new();
-    let mut last = (0.0, 0.0);
-    for (k, &t) in times.iter().enumerate().filter(|(_, t)| **t > RELEASE_TIME) {
+    let (mut samples, mut last) = (Vec::new(), (0.0, 0.0));
+    let (release, eps) = (case.release(), case.lattice().2);
+    for (k, &t) in times.iter().enumerate().filter(|(_, t)| **t > release) {
         let (vz, lowest, highest) = block_at(&grains_base(&out), k as u64)?;
-        samples.push((t - RELEASE_TIME, -vz));
+        let speed = if case.periodic {
+            eps * (fluid_velocity_at(&out, k as u64)? - vz)
+        } else {
+            -vz
+        };
+        samples.push((t - release, speed));
         last = (lowest, highest);
     }
     if samples.len() < 4 {
@@ -254,8 +313,7 @@ pub fn sink(case: &Case, dir: &Path) -> Result<Sinking, DriverError> {
             samples.len()
         )));
     }
-    let tail = &samples[samples.len() * 3 / 4..];
-    let terminal = tail.iter().map(|s| s.1).sum::<f64>() / tail.len() as f64;
+    let terminal = steady_value(&samples[samples.len() / 2..]);
     let fluid = read_restart_all::<DVec3, Particle<DVec3>>(&out, times.len() as u64 - 1)?;
     let inside: Vec<f64> = fluid
         .particles
@@ -286,4 +344,90 @@ fn block_at(base: &str, k: u64) -> Result<(f64, f64, f64), DriverError> {
         (lo.min(r[3 * i + 2]), hi.max(r[3 * i + 2]))
     });
     Ok((vz, lo, hi))
+}
+
+/// The steady value under the column's acoustic oscillation (the block's speed swings by about
+/// ±8 % with the period 4H/c₀ ≈ 3 ms of the weakly compressible column, barely damped): the
+/// least-squares fit of v = a + b cos ωt + c sin ωt to `samples` (time, value), with ω the best
+/// of a scan from one period over the samples' span to four sample spacings; returns a. A plain
+/// mean over a span that is not a whole number of periods is off by up to the amplitude times
+/// period/(π span).
+pub fn steady_value(samples: &[(f64, f64)]) -> f64 {
+    let n = samples.len();
+    let mean = samples.iter().map(|s| s.1).sum::<f64>() / n as f64;
+    if n < 8 {
+        return mean;
+    }
+    let (t0, t1) = (samples[0].0, samples[n - 1].0);
+    let (longest, shortest) = (t1 - t0, 4.0 * (t1 - t0) / (n - 1) as f64);
+    let mut best = (f64::INFINITY, mean);
+    for k in 0..=400 {
+        let period = longest * (shortest / longest).powf(k as f64 / 400.0);
+        let omega = 2.0 * std::f64::consts::PI / period;
+        let basis = |t: f64| [1.0, (omega * (t - t0)).cos(), (omega * (t - t0)).sin()];
+        // normal equations of the three-term fit
+        let (mut m, mut rhs) = ([[0.0; 3]; 3], [0.0; 3]);
+        for &(t, v) in samples {
+            let b = basis(t);
+            for i in 0..3 {
+                rhs[i] += b[i] * v;
+                for j in 0..3 {
+                    m[i][j] += b[i] * b[j];
+                }
+            }
+        }
+        let Some(x) = solve3(m, rhs) else { continue };
+        let residual: f64 = samples
+            .iter()
+            .map(|&(t, v)| {
+                let b = basis(t);
+                (v - x[0] * b[0] - x[1] * b[1] - x[2] * b[2]).powi(2)
+            })
+            .sum();
+        if residual < best.0 {
+            best = (residual, x[0]);
+        }
+    }
+    best.1
+}
+
+/// The solution of the 3 × 3 system m x = rhs by Cramer's rule (None when m is singular).
+fn solve3(m: [[f64; 3]; 3], rhs: [f64; 3]) -> Option<[f64; 3]> {
+    let det = |a: [[f64; 3]; 3]| {
+        a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
+            - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+            + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
+    };
+    let d = det(m);
+    if d.abs() < 1e-12 * m[0][0].powi(3) {
+        return None;
+    }
+    let mut x = [0.0; 3];
+    for (k, xk) in x.iter_mut().enumerate() {
+        let mut a = m;
+        for i in 0..3 {
+            a[i][k] = rhs[i];
+        }
+        *xk = det(a) / d;
+    }
+    Some(x)
+}
+
+/// The fluid's mean vertical velocity ū = Σ V_a u_a/Σ V_a (V_a = m_a/ρ̂_a, the volume each
+/// particle stands for) at output `k` of the fluid's run `out` (rank 0's file: one rank).
+fn fluid_velocity_at(out: &str, k: u64) -> Result<f64, DriverError> {
+    let path = sphdem_io::naming::output_vtu(out, k, 0);
+    let vtu = sphdem_io::vtk::Vtu::read(&path)?;
+    let field = |name: &str| {
+        vtu.point_array(name)
+            .map(|a| a.values.to_f64())
+            .ok_or_else(|| DriverError::Usage(format!("{}: no field {name}", path.display())))
+    };
+    let (v, mass, dens) = (field("v")?, field("mass")?, field("dens")?);
+    let (mut flux, mut volume) = (0.0, 0.0);
+    for (a, (m, rho)) in mass.iter().zip(&dens).enumerate() {
+        flux += m / rho * v[3 * a + 2];
+        volume += m / rho;
+    }
+    Ok(flux / volume)
 }

@@ -20,6 +20,7 @@ use custom_constants::*;
 use glam::DVec3;
 use sphdem_core::coupling::constants::CouplingConstants;
 use sphdem_core::coupling::drag::{DragLaw, Fluid};
+use sphdem_core::coupling::porosity::porosity_of;
 use sphdem_core::coupling::scheme::CouplingScheme;
 use sphdem_core::coupling::terminal::{settling_transient, stokes_relaxation_time};
 use sphdem_core::dem::contact::{Coulomb, Linear, RollingResistance};
@@ -28,6 +29,7 @@ use sphdem_core::dem::particle::DemParticle;
 use sphdem_core::dem::scheme::DemScheme;
 use sphdem_core::dem::wall::Wall;
 use sphdem_core::hooks::NoHooks;
+use sphdem_core::kernel::Wendland;
 use sphdem_core::params::Params;
 use sphdem_core::prelude::{Particle, Scheme};
 use sphdem_core::sph::eos::prb_for_sound_speed;
@@ -215,28 +217,67 @@ pub fn grain_box(case: &Case) -> Params {
 }
 
 /// The water column on a lattice of spacing PSEP filling z < DEPTH, at rest in hydrostatic
-/// balance: ρ(z) from P = ρ_0 g (DEPTH − z) through the Tait equation, mass ρ(z) PSEP³.
+/// balance: P = ρ_0 g (DEPTH − z).
 pub fn initial_fluid(case: &Case) -> Vec<Particle<DVec3>> {
     let p = params(case);
-    let dx = p.psep;
-    let nz = (DEPTH / dx).round() as usize;
-    let (n, g) = (case.nx, GRAVITY.length());
-    (0..n * n * nz)
+    let nz = (DEPTH / p.psep).round() as usize;
+    let g = GRAVITY.length();
+    fluid_lattice([case.nx, case.nx, nz], &p, |r| p.refd * g * (DEPTH - r.z))
+}
+
+/// Fluid particles at rest on the lattice of `n` cells of spacing PSEP of `params` from the
+/// origin, centres at (i + ½) PSEP, each at the Tait density of its pressure
+/// (ρ = ρ_0 (1 + P/B)^(1/γ)), mass ρ PSEP³, h = HFAC PSEP, tags from 1, x fastest.
+pub fn fluid_lattice(
+    n: [usize; 3],
+    params: &Params,
+    pressure: impl Fn(DVec3) -> f64,
+) -> Vec<Particle<DVec3>> {
+    let dx = params.psep;
+    (0..n[0] * n[1] * n[2])
         .map(|k| {
-            let (i, j, l) = (k % n, (k / n) % n, k / (n * n));
+            let (i, j, l) = (k % n[0], (k / n[0]) % n[1], k / (n[0] * n[1]));
             let r = DVec3::new(i as f64 + 0.5, j as f64 + 0.5, l as f64 + 0.5) * dx;
-            let pressure = p.refd * g * (DEPTH - r.z);
-            let dens = p.refd * (1.0 + pressure / p.prb).powf(1.0 / GAMMA);
+            let dens = tait_density(params, pressure(r));
             Particle::sph(
                 k as u64 + 1,
                 r,
                 DVec3::ZERO,
                 dens,
                 dens * dx * dx * dx,
-                HFAC * dx,
+                params.hfac * dx,
             )
         })
         .collect()
+}
+
+/// The density of pressure P by the Tait equation of `params`: ρ_0 (1 + P/B)^(1/γ).
+pub fn tait_density(params: &Params, pressure: f64) -> f64 {
+    params.refd * (1.0 + pressure / params.prb).powf(1.0 / params.gamma)
+}
+
+/// DENS_DROP for a pressure drop `dp` across a periodic box in a fluid of porosity `eps`: the
+/// jump of the superficial density ρ̂ = ερ between the pressures ±ΔP/2.
+pub fn density_jump(params: &Params, eps: f64, dp: f64) -> f64 {
+    eps * (tait_density(params, 0.5 * dp) - tait_density(params, -0.5 * dp))
+}
+
+/// Put the fluid `fluid` of `params` among the grains `grains` at its superficial density: ε
+/// of each particle from the grains (coupling radius 2h, the floor), ρ̂ = ερ and mass ρ̂ PSEP³
+/// (the volume a particle stands for stays PSEP³).
+pub fn at_superficial_density(
+    fluid: &mut [Particle<DVec3>],
+    grains: &[DemParticle],
+    params: &Params,
+) -> Result<(), DriverError> {
+    let radius = COUPLING_RADIUS_OVER_H * params.hfac * params.psep;
+    let eps = porosity_of::<Wendland>(fluid, grains, params.boundaries(), radius, POROSITY_FLOOR)?;
+    for (p, e) in fluid.iter_mut().zip(eps) {
+        p.porosity = e;
+        p.dens *= e;
+        p.mass *= e;
+    }
+    Ok(())
 }
 
 /// The grain, at rest on the column's axis at the case's height.
@@ -389,7 +430,7 @@ where
     C::Drag: Default,
 {
     let (args, out) = set_up_in(dir, "sediment", |a| setup(a, case))?;
-    let report = run_coupled(&args, walls(), coupling::<C>)?;
+    let report = run_coupled(&args, |_| walls(), coupling::<C>)?;
     Ok((out, report))
 }
 

@@ -214,7 +214,8 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
         // the drag is held over the coming step, so it is taken at the grain's velocity
         // predicted to the middle of that step (explicit midpoint: second order in Δt/τ_p, and
         // stable to Δt = 2τ_p), with the last step as the estimate of the coming one
-        let held = fluid.globals.time <= self.release;
+        // (grains that do not move, held or FIXED_DEM, are not predicted)
+        let held = fluid.globals.time <= self.release || <C::Dem as DemScheme>::FIXED_DEM;
         let half = if held { 0.0 } else { 0.5 * fluid.globals.dt };
         let limit = grains.locals_mut()[..n]
             .par_iter_mut()

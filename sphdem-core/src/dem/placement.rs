@@ -58,6 +58,16 @@ pub fn add_grid_dem_particles_spaced(
     out
 }
 
+/// The simple cubic lattice of nominal porosity ε that fits a whole number of cells across
+/// `side`: n = the whole number nearest side/s (at least 1) for s = (V_p/(1 − ε))^(1/3); returns
+/// n, the spacing side/n and that lattice's porosity 1 − V_p/spacing³.
+pub fn fitted_lattice(grains: &Grains, side: f64, porosity: f64) -> (usize, f64, f64) {
+    let s = (grains.volume() / (1.0 - porosity)).cbrt();
+    let n = (side / s).round().max(1.0) as usize;
+    let spacing = side / n as f64;
+    (n, spacing, 1.0 - grains.volume() / spacing.powi(3))
+}
+
 /// The seed's `addGridDEMparticles`: a simple cubic lattice in [min, max] whose spacing gives
 /// the porosity ε, s = (V_p/(1 − ε))^(1/3) (one grain per cubic cell of side s).
 pub fn add_grid_dem_particles(

@@ -3,7 +3,7 @@
 //! times per candidate. A [`Particle`] is over 200 bytes; copying just those fields into one dense
 //! array before a sweep (a sequential pass) makes every neighbour one cache line (2D) and the whole
 //! halo fit in cache. Quantities the sums need per neighbour but that depend on the neighbour only
-//! (P/ρ², the volume m/ρ) are computed once here instead of once per pair.
+//! (the pressure's own factor, the volume m/ρ) are computed once here instead of once per pair.
 //!
 //! A particle that takes no part in the SPH sums (not `sph` or `sphBoundary`) is put at infinity,
 //! so the neighbour test |r_ab| < support·h never accepts it and the sums need no kind check.
@@ -15,6 +15,7 @@
 use crate::lanes::{F64x2, Lanes, PairVector};
 use crate::neighbours::Located;
 use crate::particle::{if_sph_or_sph_boundary, Particle};
+use crate::sph::pressure::own_factor;
 use crate::vector::Vector;
 
 /// The position of a particle in a packed array: its own, or infinity when it is not in the sums.
@@ -41,21 +42,22 @@ pub struct ForceState<V: PairVector> {
     pub mass: V::R,
     /// Density ρ.
     pub dens: V::R,
-    /// P/ρ².
-    pub pdr2: V::R,
+    /// The pressure's own factor, P/ρ² or P ([`own_factor`]).
+    pub pressure: V::R,
 }
 
 impl<V: Vector> ForceState<V> {
-    /// The state of `p`, whose pressure P has just been set.
+    /// The state of `p`, whose pressure P has just been set, for the pressure form
+    /// `density_ratio` ([`own_factor`]).
     #[inline(always)]
-    pub fn of(p: &Particle<V>) -> Self {
+    pub fn of(p: &Particle<V>, density_ratio: bool) -> Self {
         ForceState {
             r: sum_position(p),
             vhat: p.vhat,
             h: p.h,
             mass: p.mass,
             dens: p.dens,
-            pdr2: p.press / (p.dens * p.dens),
+            pressure: own_factor(p.press, p.dens, density_ratio),
         }
     }
 
@@ -76,7 +78,7 @@ impl<V: Vector> ForceState<Lanes<V>> {
             h: F64x2::new(a.h, b.h),
             mass: F64x2::new(a.mass, b.mass),
             dens: F64x2::new(a.dens, b.dens),
-            pdr2: F64x2::new(a.pdr2, b.pdr2),
+            pressure: F64x2::new(a.pressure, b.pressure),
         }
     }
 }

@@ -98,10 +98,11 @@ pub struct CouplingSetup<C: CouplingScheme, H> {
 /// Run a coupled project as `run NAME STEP OUT` does, on every rank of the job: the fluid from
 /// restart STEP of NAME and the grains from that of NAME`Dem`, stepped together through
 /// [`Coupling`] to MAXTIME, the fluid's outputs under OUT and the grains' under OUT`Dem`. The
-/// grains take the fluid's split of the box. Bit-identical on any number of threads and ranks.
+/// grains take the fluid's split of the box; `walls` and `make` give the project's walls and
+/// coupling from the fluid's parameters. Bit-identical on any number of threads and ranks.
 pub fn run_coupled<C, H>(
     args: &RunArgs,
-    walls: Vec<Wall>,
+    walls: impl FnOnce(&Params) -> Vec<Wall>,
     make: impl FnOnce(&Params) -> CouplingSetup<C, H>,
 ) -> Result<RunReport, DriverError>
 where
@@ -115,7 +116,7 @@ where
             split: Some(split.to_vec()),
             ..args.clone()
         };
-        let (dem, _) = start_dem::<C::Dem>(processes, &grain_args, walls)?;
+        let (dem, _) = start_dem::<C::Dem>(processes, &grain_args, walls(&sim.params))?;
         let setup = make(&sim.params);
         let coupling = Coupling::new(
             &mut sim.data,

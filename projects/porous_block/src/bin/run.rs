@@ -18,7 +18,7 @@ fn main() {
         "run",
         run_coupled(
             &cli.run,
-            sediment::walls(),
+            porous_block::walls,
             sediment::coupling::<BlockScene<Drag>>,
         )
         .map(|_| ()),

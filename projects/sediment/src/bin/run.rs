@@ -16,6 +16,6 @@ fn main() {
     let cli = Cli::parse();
     exit_on_error(
         "run",
-        run_coupled(&cli.run, walls(), coupling::<Sediment>).map(|_| ()),
+        run_coupled(&cli.run, |_| walls(), coupling::<Sediment>).map(|_| ()),
     );
 }
