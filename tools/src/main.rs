@@ -98,7 +98,8 @@ enum Command {
         dir: PathBuf,
         /// Largest acceptable relative error of max|v| at the end (Taylor–Green, default 0.02);
         /// of u, relative to u_max, at the end (Poiseuille, 0.02); of the terminal velocity
-        /// (sediment, 0.01)
+        /// (sediment, 0.01); of the block's speed (porous_block, 0.02); of the bed's velocity and
+        /// pressure gradient (ergun, 0.05: Ergun's equation is a fit to within that)
         #[arg(long)]
         bound: Option<f64>,
         /// The fluid (sediment; default water)
@@ -658,7 +659,7 @@ fn main() {
                     nx: nx.unwrap_or(defaults.nx),
                     ..defaults
                 };
-                bed::validate(&c, dir, bound.unwrap_or(0.02))
+                bed::validate(&c, dir, bound.unwrap_or(0.05))
             }
             CaseName::PorousBlock => {
                 let defaults = porous_block::Case::default();
