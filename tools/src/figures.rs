@@ -301,6 +301,44 @@ pub fn measured_against(
     single(path, title, &chart)
 }
 
+/// Two errors (%) against a swept parameter, with the zero line (`rows`: x, first error,
+/// second error; `axes`: the x and y labels; `names`: the two errors' legends): the sweeps of the
+/// coupled projects.
+pub fn errors_against(
+    path: &Path,
+    title: &str,
+    axes: [&str; 2],
+    names: [&str; 2],
+    log_x: bool,
+    rows: &[(f64, f64, f64)],
+) -> Result<(), DriverError> {
+    let (lo, hi) = rows.iter().fold((f64::MAX, f64::MIN), |(lo, hi), r| {
+        (lo.min(r.0), hi.max(r.0))
+    });
+    let curves = vec![
+        Curve::new(
+            "",
+            vec![(lo, 0.0), (hi, 0.0)],
+            RGBColor(0, 0, 0),
+            Mark::Dashed,
+        ),
+        Curve::new(
+            names[0],
+            rows.iter().map(|r| (r.0, r.1)).collect(),
+            PALETTE[0],
+            Mark::LineDots,
+        ),
+        Curve::new(
+            names[1],
+            rows.iter().map(|r| (r.0, r.2)).collect(),
+            PALETTE[1],
+            Mark::LineDots,
+        ),
+    ];
+    let chart = LineChart::fitted(axes[0], axes[1], (log_x, false), curves);
+    single(path, title, &chart)
+}
+
 /// One bounce of `validate dem_bounce`.
 pub struct Bounce {
     /// Apex gap after the bounce: measured, reference (gravity in contact), rigid e^(2n) h0.

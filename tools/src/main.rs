@@ -19,10 +19,12 @@ mod compare;
 mod dem;
 mod figures;
 mod inspect;
+mod layer;
 mod plot;
 mod poiseuille;
 mod scale;
 mod sedimentation;
+mod sweep;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use sphdem_io::{globals_file, naming};
@@ -73,6 +75,9 @@ enum CaseName {
     /// Water driven through a fixed periodic bed: Ergun and Darcy (projects/ergun; validate)
     #[value(name = "ergun")]
     Ergun,
+    /// A grain layer above clear fluid: its growth rate (projects/rayleigh_taylor; validate)
+    #[value(name = "rayleigh_taylor")]
+    RayleighTaylor,
 }
 
 /// Codes `compare` can run.
@@ -99,7 +104,8 @@ enum Command {
         /// Largest acceptable relative error of max|v| at the end (Taylor–Green, default 0.02);
         /// of u, relative to u_max, at the end (Poiseuille, 0.02); of the terminal velocity
         /// (sediment, 0.01); of the block's speed (porous_block, 0.02); of the bed's velocity and
-        /// pressure gradient (ergun, 0.05: Ergun's equation is a fit to within that)
+        /// pressure gradient (ergun, 0.05: Ergun's equation is a fit to within that); of the growth
+        /// rate below the viscous or above the inviscid estimate (rayleigh_taylor, 0.1)
         #[arg(long)]
         bound: Option<f64>,
         /// The fluid (sediment; default water)
@@ -108,7 +114,7 @@ enum Command {
         /// Drag law and coupling (sediment)
         #[arg(long, value_enum, default_value = "di-felice")]
         model: sedimentation::Model,
-        /// The block's or the bed's porosity (porous_block, ergun)
+        /// The block's, the bed's or the layer's porosity (porous_block, ergun, rayleigh_taylor)
         #[arg(long, default_value_t = porous_block::custom_constants::POROSITY)]
         porosity: f64,
         /// The homogeneous block in a periodic cube, measured by its superficial slip
@@ -128,6 +134,27 @@ enum Command {
         /// Coulomb friction coefficient (dem_impacts)
         #[arg(long, default_value_t = 0.3)]
         friction: f64,
+    },
+    /// One error over a list of cases: table, CSV and PNG (sediment: --nx or --fluids;
+    /// porous_block: --porosities, --periodic)
+    Sweep {
+        /// The case
+        case: CaseName,
+        /// Resolutions (sediment: fluid particles across the column)
+        #[arg(long, value_delimiter = ',')]
+        nx: Vec<usize>,
+        /// Fluids (sediment, at NX = 10)
+        #[arg(long, value_enum, value_delimiter = ',')]
+        fluids: Vec<::sediment::FluidName>,
+        /// Porosities (porous_block)
+        #[arg(long, value_delimiter = ',')]
+        porosities: Vec<f64>,
+        /// The homogeneous block in a periodic cube (porous_block)
+        #[arg(long)]
+        periodic: bool,
+        /// Directory for the runs, the table and the plot
+        #[arg(long, default_value = "sweeps")]
+        dir: PathBuf,
     },
     /// Run time against error over a list of resolutions
     Bench {
@@ -651,6 +678,16 @@ fn main() {
             periodic,
             block: planes,
         } => match case {
+            CaseName::RayleighTaylor => {
+                let defaults = rayleigh_taylor::Case::default();
+                let c = rayleigh_taylor::Case {
+                    porosity: *porosity,
+                    nx: nx.unwrap_or(defaults.nx),
+                    fluid: fluid.unwrap_or(defaults.fluid),
+                    ..defaults
+                };
+                layer::validate(&c, dir, bound.unwrap_or(0.1))
+            }
             CaseName::Ergun => {
                 let defaults = ergun::Case::default();
                 let c = ergun::Case {
@@ -719,7 +756,8 @@ fn main() {
             | CaseName::DemImpacts
             | CaseName::Sediment
             | CaseName::PorousBlock
-            | CaseName::Ergun => Err(DriverError::Usage(format!(
+            | CaseName::Ergun
+            | CaseName::RayleighTaylor => Err(DriverError::Usage(format!(
                 "{} is a validation case: use `sphdem validate {}`",
                 case.name(),
                 case.name()
@@ -746,6 +784,31 @@ fn main() {
             ))),
         },
         Command::Inspect { name, step } => inspect::inspect(name, *step).map(|s| print!("{s}")),
+        Command::Sweep {
+            case,
+            nx,
+            fluids,
+            porosities,
+            periodic,
+            dir,
+        } => match case {
+            CaseName::Sediment if !fluids.is_empty() => {
+                sweep::sediment_fluids(fluids, nx.first().copied().unwrap_or(10), dir)
+            }
+            CaseName::Sediment if !nx.is_empty() => sweep::sediment_resolution(nx, dir),
+            CaseName::PorousBlock if !porosities.is_empty() => {
+                let default = porous_block::Case::default().nx;
+                sweep::porous_block(
+                    porosities,
+                    *periodic,
+                    nx.first().copied().unwrap_or(default),
+                    dir,
+                )
+            }
+            _ => Err(DriverError::Usage(format!(
+                "sweep {case:?}: give --nx or --fluids (sediment) or --porosities (porous_block)"
+            ))),
+        },
         Command::Scale {
             case: _,
             nx,

@@ -33,6 +33,7 @@ use super::reaction::{reacting, reaction, Reacting};
 use super::scheme::CouplingScheme;
 use crate::cross::CrossLists;
 use crate::data::ParticleData;
+use crate::dem::particle::DemParticle;
 use crate::dem::scheme::DemScheme;
 use crate::dem::simulation::DemSimulation;
 use crate::error::SimError;
@@ -217,6 +218,28 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
         // (grains that do not move, held or FIXED_DEM, are not predicted)
         let held = fluid.globals.time <= self.release || <C::Dem as DemScheme>::FIXED_DEM;
         let half = if held { 0.0 } else { 0.5 * fluid.globals.dt };
+        // the fluid's force on a grain at its present velocity
+        let force_now = |g: &DemParticle, at: &FluidAtGrain| {
+            let d = 2.0 * g.radius;
+            at.stress * sphere_volume(d)
+                + drag.force(&fluid_constants, d, at.porosity, at.velocity - g.v)
+        };
+        // DEM_BLOCK: every grain moves with the block's mean acceleration, and is predicted
+        // with it (summed in order, then over the ranks, as the DEM's block mean)
+        let block = if <C::Dem as DemScheme>::DEM_BLOCK && !held {
+            let mut sum = [0.0; 4];
+            for (g, seen) in grains.locals()[..n].iter().zip(&self.seen) {
+                let f = seen.as_ref().map_or(DVec3::ZERO, |at| force_now(g, at));
+                sum[0] += f.x;
+                sum[1] += f.y;
+                sum[2] += f.z;
+                sum[3] += g.mass;
+            }
+            grains.halo().sum_all(&mut sum);
+            Some(DVec3::new(sum[0], sum[1], sum[2]) / sum[3])
+        } else {
+            None
+        };
         let limit = grains.locals_mut()[..n]
             .par_iter_mut()
             .zip(self.seen.par_iter())
@@ -228,8 +251,8 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
                 };
                 let d = 2.0 * g.radius;
                 let f_stress = at.stress * sphere_volume(d);
-                let f_now = drag.force(&fluid_constants, d, at.porosity, at.velocity - g.v);
-                let v_mid = g.v + (g.f + (f_stress + f_now) / g.mass) * half;
+                let a_fluid = block.unwrap_or_else(|| force_now(g, at) / g.mass);
+                let v_mid = g.v + (g.f + a_fluid) * half;
                 let slip = at.velocity - v_mid;
                 let f_drag = drag.force(&fluid_constants, d, at.porosity, slip);
                 let f = f_stress + f_drag;
