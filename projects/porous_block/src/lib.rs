@@ -58,14 +58,19 @@ impl DemScheme for Block {
     const COUPLED: bool = true;
 }
 
-/// The coupled scene with drag law `D`.
-pub struct BlockScene<D>(std::marker::PhantomData<D>);
+/// The coupled scene with drag law `D`, the fluid feeling the grains through their reaction or
+/// (`SEPARATE`) its own drag from the solids' velocity (`LIQ_DEM_SEPARATE_DRAGS`).
+pub struct BlockSceneWith<D, const SEPARATE: bool>(std::marker::PhantomData<D>);
 
-impl<D: DragLaw + Default> CouplingScheme for BlockScene<D> {
+impl<D: DragLaw + Default, const SEPARATE: bool> CouplingScheme for BlockSceneWith<D, SEPARATE> {
     type Fluid = Column;
     type Dem = Block;
     type Drag = D;
+    const SEPARATE_DRAGS: bool = SEPARATE;
 }
+
+/// The coupled scene of this build: its drag law, and `LIQ_DEM_SEPARATE_DRAGS`.
+pub type BlockScene = BlockSceneWith<Drag, { cfg!(feature = "LIQ_DEM_SEPARATE_DRAGS") }>;
 
 /// The run-time choices of `setup`.
 #[derive(clap::Args, Clone, Debug)]
@@ -290,10 +295,22 @@ pub struct Sinking {
     pub report: RunReport,
 }
 
-/// Set up and run `case` in `dir` (files `block*`, `out*`) and measure the block's speed.
+/// Set up and run `case` in `dir` (files `block*`, `out*`) with this build's scene and measure
+/// the block's speed.
 pub fn sink(case: &Case, dir: &Path) -> Result<Sinking, DriverError> {
+    sink_with::<BlockScene>(case, dir)
+}
+
+/// [`sink`] with the coupled scene `C`.
+pub fn sink_with<C: CouplingScheme<Dem = Block>>(
+    case: &Case,
+    dir: &Path,
+) -> Result<Sinking, DriverError>
+where
+    C::Drag: Default,
+{
     let (args, out) = sediment::set_up_in(dir, "block", |a| setup(a, case))?;
-    let report = run_coupled(&args, walls, sediment::coupling::<BlockScene<Drag>>)?;
+    let report = run_coupled(&args, walls, sediment::coupling::<C>)?;
     let times = sediment::output_times(&out)?;
     let (mut samples, mut last) = (Vec::new(), (0.0, 0.0));
     let (release, eps) = (case.release(), case.lattice().2);

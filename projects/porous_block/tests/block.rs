@@ -107,3 +107,30 @@ fn the_homogeneous_block_slips_at_the_table_speed() {
         let _ = std::fs::remove_dir_all(&dir);
     }
 }
+
+/// With LIQ_DEM_SEPARATE_DRAGS (the fluid's own drag from the solids' velocity, ε times its
+/// pressure force) the homogeneous block reaches the same force balance: its slip within 2 % of
+/// the table at ε = 0.8 (NX = 10).
+#[test]
+fn separate_drags_keep_the_homogeneous_balance() {
+    let dir = std::env::temp_dir().join(format!("sphdem-block-separate-{}", std::process::id()));
+    let case = Case {
+        periodic: true,
+        nx: 10,
+        maxtime: Some(0.01),
+        outstep: 20,
+        ..Default::default()
+    };
+    let s = porous_block::sink_with::<
+        porous_block::BlockSceneWith<sphdem_core::coupling::drag::DiFelice, true>,
+    >(&case, &dir)
+    .unwrap();
+    let reference = porous_block::reference_velocity(&case, case.lattice().2);
+    let error = s.terminal / reference - 1.0;
+    println!(
+        "separate drags: slip {:.5e} against {reference:.5e}: {error:+.4}",
+        s.terminal
+    );
+    assert!(error.abs() < 0.02, "{error:+.4}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

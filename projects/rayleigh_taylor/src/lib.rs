@@ -6,7 +6,7 @@
 //! layer shifted down by dz = R/4 (1 − cos 2πx/L)(1 − cos 2πy/L): one mode in x and y, of
 //! wavenumber k = 2√2 π/L. The column settles around the held layer, the layer is released, and
 //! its lower face, a heavy suspension above clear fluid, is unstable. The amplitude of the mode
-//! (the height of the bottom plane's grains above the crest less that at the trough) grows at a
+//! (the crest-to-trough displacement of the layer's lower half) should grow at a
 //! rate that the repo's scripts estimate from Chandrasekhar's dispersion relation for two viscous
 //! fluids, the suspension taken as a fluid of the mixture's density and a Krieger–Dougherty
 //! viscosity ([`chandrasekhar`]); its inviscid limit is √(Agk).
@@ -217,8 +217,8 @@ pub fn run(args: &RunArgs) -> Result<RunReport, DriverError> {
 
 /// A layer run, measured.
 pub struct Growth {
-    /// Time after the release and the mode's amplitude (the mean height of the bottom plane's
-    /// grains at the crest less that at the trough, m), at each output after it.
+    /// Time after the release and the mode's amplitude (m, [`amplitude_at`]: R at the start),
+    /// at each output after it.
     pub samples: Vec<(f64, f64)>,
     /// The growth rate fitted to the samples while the amplitude is below LINEAR_AMPLITUDE/k.
     pub rate: f64,
@@ -228,48 +228,24 @@ pub struct Growth {
     pub report: RunReport,
 }
 
-/// The tags of the bottom plane's grains nearest the crest (x = y = 0, the four corners of the
-/// periodic plane) and the trough (x = y = L/2) on the n × n lattice.
-fn crest_and_trough(n: usize) -> (Vec<u64>, Vec<u64>) {
-    let tag = |i: usize, j: usize| (1 + i + n * j) as u64;
-    let ends = [0, n - 1];
-    let crest = ends
-        .iter()
-        .flat_map(|&i| ends.iter().map(move |&j| tag(i, j)))
-        .collect();
-    let middle: Vec<usize> = if n % 2 == 1 {
-        vec![n / 2]
-    } else {
-        vec![n / 2 - 1, n / 2]
-    };
-    let trough = middle
-        .iter()
-        .flat_map(|&i| middle.iter().map(move |&j| tag(i, j)))
-        .collect();
-    (crest, trough)
-}
-
-/// The mean height of the grains `tags` at output `k` of the grains' run `base`.
-fn mean_height(base: &str, k: u64, tags: &[u64]) -> Result<f64, DriverError> {
+/// The mode's amplitude at output `k` of the grains' run `base`: the crest-to-trough height
+/// difference 4a of the displacement z = z̄ − a (m(x, y) − 1) fitted by least squares to the
+/// grains of tags up to `last` (the lower half of the layer: the unstable face), with m the
+/// mode's shape. It is R at the start. Collective, so grains that leave the face one by one (the
+/// face's lowest grains settle faster than the layer) barely count.
+fn amplitude_at(base: &str, k: u64, last: u64) -> Result<f64, DriverError> {
     let path = naming::output_vtu(base, k, 0);
     let vtu = Vtu::read(&path)?;
     let bad = || DriverError::Usage(format!("{}: no grains", path.display()));
-    let all = vtu.point_array("tag").ok_or_else(bad)?.values.to_f64();
+    let tags = vtu.point_array("tag").ok_or_else(bad)?.values.to_f64();
     let r = vtu.points.as_ref().ok_or_else(bad)?.values.to_f64();
-    let zs: Vec<f64> = all
-        .iter()
-        .enumerate()
-        .filter(|(_, t)| tags.contains(&(**t as u64)))
-        .map(|(i, _)| r[3 * i + 2])
-        .collect();
-    if zs.len() != tags.len() {
-        return Err(DriverError::Usage(format!(
-            "{}: {} of the grains {tags:?} found",
-            path.display(),
-            zs.len()
-        )));
+    let (mut zm, mut mm) = (0.0, 0.0);
+    for (i, _) in tags.iter().enumerate().filter(|(_, t)| **t as u64 <= last) {
+        let m = mode(DVec3::new(r[3 * i], r[3 * i + 1], 0.0)) - 1.0;
+        zm += r[3 * i + 2] * m;
+        mm += m * m;
     }
-    Ok(zs.iter().sum::<f64>() / zs.len() as f64)
+    Ok(-4.0 * zm / mm)
 }
 
 /// The growth rate b of `samples` (time, amplitude): the least-squares fit of
@@ -311,7 +287,9 @@ pub fn growth_rate(samples: &[(f64, f64)], b_max: f64) -> f64 {
 pub fn grow(case: &Case, dir: &Path) -> Result<Growth, DriverError> {
     let (args, out) = sediment::set_up_in(dir, "layer", |a| setup(a, case))?;
     let report = run(&args)?;
-    let (crest, trough) = crest_and_trough(case.lattice().0);
+    let n = case.lattice().0;
+    let planes = grains(case).len() / (n * n);
+    let lower_half = (n * n * planes.div_ceil(2)) as u64;
     let base = grains_base(&out);
     let times = sediment::output_times(&out)?;
     let mut samples = Vec::new();
@@ -320,9 +298,7 @@ pub fn grow(case: &Case, dir: &Path) -> Result<Growth, DriverError> {
         .enumerate()
         .filter(|(_, t)| **t >= RELEASE_TIME)
     {
-        let amplitude =
-            mean_height(&base, k as u64, &crest)? - mean_height(&base, k as u64, &trough)?;
-        samples.push((t - RELEASE_TIME, amplitude));
+        samples.push((t - RELEASE_TIME, amplitude_at(&base, k as u64, lower_half)?));
     }
     let linear: Vec<(f64, f64)> = samples
         .iter()

@@ -15,6 +15,7 @@ pub mod interpolation;
 pub mod porosity;
 pub mod reaction;
 pub mod scheme;
+pub mod separate_drags;
 pub mod stage;
 pub mod terminal;
 

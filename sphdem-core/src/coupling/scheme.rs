@@ -1,6 +1,7 @@
 //! The compile-time configuration of a coupled scene (seed section 6.2.2): a project's
 //! `customConstants.rs` implements [`CouplingScheme`], and its cargo features (`LIQ_DEM`,
-//! `LIQ_DEM_ONE_WAY_COUPLE`, `LIQ_DEM_VARIABLE_TIMESTEP`, one per drag law) choose the fluid
+//! `LIQ_DEM_ONE_WAY_COUPLE`, `LIQ_DEM_VARIABLE_TIMESTEP`, `LIQ_DEM_SEPARATE_DRAGS`, one per drag
+//! law) choose the fluid
 //! and DEM schemes, the drag law and the switches.
 
 use super::drag::DragLaw;
@@ -22,4 +23,8 @@ pub trait CouplingScheme: Send + Sync + 'static {
     /// `LIQ_DEM_VARIABLE_TIMESTEP`: instead of τ_p/5, the step is held to
     /// 0.1 |u − v|/|a_drag| over the coupled grains (`coupling-and-dem.md` §1.4).
     const VARIABLE_TIMESTEP: bool = false;
+    /// `LIQ_DEM_SEPARATE_DRAGS`: instead of the grains' reaction, each fluid particle takes the
+    /// drag of the solids around it and ε times its pressure and viscous forces
+    /// ([`super::separate_drags`]).
+    const SEPARATE_DRAGS: bool = false;
 }

@@ -12,7 +12,9 @@
 //!   the slip u_j − v_j, with v_j predicted to the middle of the coming step); the grain's
 //!   acceleration f_j/m_j held for the whole step; and the
 //!   reaction −f_j, shared among the fluid particles around it by the coupling kernel
-//!   ([`super::reaction`]), added to theirs (not with `LIQ_DEM_ONE_WAY_COUPLE`);
+//!   ([`super::reaction`]), added to theirs (not with `LIQ_DEM_ONE_WAY_COUPLE`; with
+//!   `LIQ_DEM_SEPARATE_DRAGS` the fluid takes instead its own drag from the solids' velocity and
+//!   ε times its pressure and viscous forces, [`super::separate_drags`]);
 //! - **timestep_limit**: τ_p/5 of the lightest grain (or, with `LIQ_DEM_VARIABLE_TIMESTEP`,
 //!   0.1 |u − v|/|a_drag|);
 //! - **after_end** (the fluid at t_{n+1}): the DEM stage sub-steps at its own DEM_DT from t_n
@@ -31,6 +33,7 @@ use super::interpolation::{fluid_at_grains, fluid_samples, FluidAtGrain, FluidSa
 use super::porosity::{porosity, solids, Solid};
 use super::reaction::{reacting, reaction, Reacting};
 use super::scheme::CouplingScheme;
+use super::separate_drags::{moving, separate_drags, Moving};
 use crate::cross::CrossLists;
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
@@ -76,6 +79,7 @@ pub struct Coupling<C: CouplingScheme, H = NoHooks> {
     solids: Vec<Solid>,
     samples: Vec<FluidSample>,
     reacting: Vec<Reacting>,
+    moving: Vec<Moving>,
     /// The coupling limit on the next timestep.
     limit: f64,
     /// The DEM stage's failure in the last step (hooks cannot return one), taken by
@@ -137,6 +141,7 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
             solids: Vec::new(),
             samples: Vec::new(),
             reacting: Vec::new(),
+            moving: Vec::new(),
             limit,
             failure: None,
         })
@@ -275,9 +280,28 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
         if C::ONE_WAY {
             return;
         }
-        grains.sync_carried(&mut self.coupling);
-        reacting(grains, &self.coupling, &mut self.reacting);
-        reaction::<CouplingKernel>(fluid, &self.reacting, &self.to_grains, h_c, &mut self.accel);
+        if C::SEPARATE_DRAGS {
+            moving(grains, &mut self.moving);
+            separate_drags::<CouplingKernel, _>(
+                fluid,
+                &self.moving,
+                &self.to_grains,
+                h_c,
+                &drag,
+                &fluid_constants,
+                &mut self.accel,
+            );
+        } else {
+            grains.sync_carried(&mut self.coupling);
+            reacting(grains, &self.coupling, &mut self.reacting);
+            reaction::<CouplingKernel>(
+                fluid,
+                &self.reacting,
+                &self.to_grains,
+                h_c,
+                &mut self.accel,
+            );
+        }
         fluid
             .locals_mut()
             .par_iter_mut()

@@ -1,7 +1,7 @@
 //! `./run NAME STEP OUT`: run the porous block from output STEP of NAME.
 
 use clap::Parser;
-use porous_block::{BlockScene, Drag};
+use porous_block::BlockScene;
 use sphdem_mpi::driver::{exit_on_error, run_coupled, RunArgs};
 
 /// Run the porous block.
@@ -19,7 +19,7 @@ fn main() {
         run_coupled(
             &cli.run,
             porous_block::walls,
-            sediment::coupling::<BlockScene<Drag>>,
+            sediment::coupling::<BlockScene>,
         )
         .map(|_| ()),
     );
