@@ -60,15 +60,7 @@ pub fn validate(case: &Case, dir: &Path, bound: f64) -> Result<bool, DriverError
         100.0 * gradient_error,
         100.0 * (run.gradient / darcy - 1.0)
     );
-    let r = &run.report;
-    println!(
-        "   {} steps in {:.2} s: {:.3} ms per step ({} fluid + {} grains)",
-        r.steps,
-        r.step_seconds,
-        1e3 * r.step_seconds / r.steps as f64,
-        r.particles,
-        n * n * n
-    );
+    println!("{}", crate::coupled_speed(&run.report, n * n * n));
     let ok = velocity_error.abs() < bound && gradient_error.abs() < bound;
     println!(
         "   {} (velocity and pressure gradient within {:.1} %)",

@@ -51,15 +51,9 @@ pub fn validate(case: &Case, dir: &Path, bound: f64) -> Result<bool, DriverError
         s_run.seen,
         100.0 * (s_run.terminal / seen_ref - 1.0)
     );
-    let r = &s_run.report;
     println!(
-        "   {} steps in {:.2} s: {:.3} ms per step, {:.3e} particle-steps/s ({} fluid + {} grains)",
-        r.steps,
-        r.step_seconds,
-        1e3 * r.step_seconds / r.steps as f64,
-        (r.particles + porous_block::grains(case).len()) as f64 * r.steps as f64 / r.step_seconds,
-        r.particles,
-        porous_block::grains(case).len()
+        "{}",
+        crate::coupled_speed(&s_run.report, porous_block::grains(case).len())
     );
     let ok = error.abs() < bound;
     println!(

@@ -57,14 +57,9 @@ pub fn validate(case: &Case, dir: &Path, bound: f64) -> Result<bool, DriverError
         g.rate / e.inviscid,
         e.inviscid
     );
-    let r = &g.report;
     println!(
-        "   {} steps in {:.2} s: {:.3} ms per step ({} fluid + {} grains)",
-        r.steps,
-        r.step_seconds,
-        1e3 * r.step_seconds / r.steps as f64,
-        r.particles,
-        rayleigh_taylor::grains(case).len()
+        "{}",
+        crate::coupled_speed(&g.report, rayleigh_taylor::grains(case).len())
     );
     let ok = g.rate > (1.0 - bound) * e.viscous && g.rate < (1.0 + bound) * e.inviscid;
     println!(

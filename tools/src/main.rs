@@ -268,6 +268,18 @@ fn io_err(path: &Path, e: impl std::fmt::Display) -> DriverError {
     DriverError::Usage(format!("{}: {e}", path.display()))
 }
 
+/// The speed line of a coupled run: steps, time, time per step, particle-steps/s, particles.
+fn coupled_speed(r: &sphdem_mpi::driver::RunReport, grains: usize) -> String {
+    format!(
+        "   {} steps in {:.2} s: {:.3} ms per step, {:.3e} particle-steps/s ({} fluid + {grains} grains)",
+        r.steps,
+        r.step_seconds,
+        1e3 * r.step_seconds / r.steps as f64,
+        (r.particles + grains) as f64 * r.steps as f64 / r.step_seconds,
+        r.particles,
+    )
+}
+
 fn make_dir(dir: &Path) -> Result<(), DriverError> {
     std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))
 }

@@ -5,7 +5,7 @@
 use crate::figures;
 use crate::sedimentation::{run, Model};
 use sediment::custom_constants::{DEM_DENS, DEM_RADIUS, GRAVITY};
-use sediment::FluidName;
+use sediment::{FluidName, Settling};
 use sphdem_core::coupling::terminal::di_felice_settling_velocity;
 use sphdem_mpi::driver::DriverError;
 use std::path::Path;
@@ -16,6 +16,18 @@ struct Row {
     error: f64,
     other: f64,
     seconds: f64,
+}
+
+impl Row {
+    /// The row of a settling grain at `x`: its terminal and largest transient error.
+    fn settling(x: f64, s: &Settling) -> Self {
+        Row {
+            x,
+            error: 100.0 * s.terminal_error,
+            other: 100.0 * s.transient_error,
+            seconds: s.seconds,
+        }
+    }
 }
 
 /// Write the rows as a CSV and draw the error (and the second measure) against x.
@@ -70,8 +82,7 @@ fn report(
 /// `sweep sediment --nx …`: the grain in water (two-way Di Felice) at each resolution; the
 /// terminal and the largest transient error against dx/d.
 pub fn sediment_resolution(nxs: &[usize], dir: &Path) -> Result<(), DriverError> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| DriverError::Usage(format!("{}: {e}", dir.display())))?;
+    crate::make_dir(dir)?;
     let mut rows = Vec::new();
     for &nx in nxs {
         let s = run(
@@ -81,12 +92,7 @@ pub fn sediment_resolution(nxs: &[usize], dir: &Path) -> Result<(), DriverError>
             &dir.join(format!("sediment_water_nx{nx}")),
         )?;
         let dx_over_d = sediment::custom_constants::L / nx as f64 / (2.0 * DEM_RADIUS);
-        rows.push(Row {
-            x: dx_over_d,
-            error: 100.0 * s.terminal_error,
-            other: 100.0 * s.transient_error,
-            seconds: s.seconds,
-        });
+        rows.push(Row::settling(dx_over_d, &s));
     }
     println!("sediment, water, two-way Di Felice: error against the resolution");
     report(
@@ -102,8 +108,7 @@ pub fn sediment_resolution(nxs: &[usize], dir: &Path) -> Result<(), DriverError>
 /// `sweep sediment --fluids …`: the grain at NX = `nx` in each fluid; the terminal and the
 /// largest transient error against the grain's Reynolds number.
 pub fn sediment_fluids(fluids: &[FluidName], nx: usize, dir: &Path) -> Result<(), DriverError> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| DriverError::Usage(format!("{}: {e}", dir.display())))?;
+    crate::make_dir(dir)?;
     let mut rows = Vec::new();
     for &fluid in fluids {
         let name = format!("{fluid:?}").to_lowercase();
@@ -116,12 +121,7 @@ pub fn sediment_fluids(fluids: &[FluidName], nx: usize, dir: &Path) -> Result<()
         let f = fluid.fluid();
         let d = 2.0 * DEM_RADIUS;
         let v = di_felice_settling_velocity(&f, d, DEM_DENS, GRAVITY.length(), 1.0);
-        rows.push(Row {
-            x: f.density * v * d / f.viscosity,
-            error: 100.0 * s.terminal_error,
-            other: 100.0 * s.transient_error,
-            seconds: s.seconds,
-        });
+        rows.push(Row::settling(f.density * v * d / f.viscosity, &s));
     }
     println!("sediment, NX = {nx}, two-way Di Felice: error against the Reynolds number");
     report(
@@ -143,8 +143,7 @@ pub fn porous_block(
     nx: usize,
     dir: &Path,
 ) -> Result<(), DriverError> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| DriverError::Usage(format!("{}: {e}", dir.display())))?;
+    crate::make_dir(dir)?;
     let mut rows = Vec::new();
     for &porosity in porosities {
         let case = porous_block::Case {
