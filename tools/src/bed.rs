@@ -3,13 +3,14 @@
 //! gradient against Ergun's equation and Darcy's law at the measured velocity.
 
 use crate::figures;
-use ergun::{ergun_gradient, flow, Case};
+use ergun::{driving_gradient, ergun_gradient, flow, Case, Drag};
 use sphdem_mpi::driver::DriverError;
 use std::path::Path;
 
 /// `validate ergun`: the bed of `case` in `dir`; the table, the plot; PASS when the superficial
 /// velocity is within `bound` (relative) of the target and the fluid's pressure gradient within
-/// `bound` of Ergun's equation at the measured velocity.
+/// `bound` of the bed's balance with this build's drag law at the measured velocity (with the
+/// default ERGUN build, Ergun's equation).
 pub fn validate(case: &Case, dir: &Path, bound: f64) -> Result<bool, DriverError> {
     let dir = dir.join(format!(
         "ergun_re{}_e{}_nx{}",
@@ -44,9 +45,10 @@ pub fn validate(case: &Case, dir: &Path, bound: f64) -> Result<bool, DriverError
     )?;
     println!("   plot: {}", png.display());
     let (ergun, darcy) = ergun_gradient(eps, run.velocity);
+    let model = driving_gradient(&Drag::default(), eps, run.velocity);
     let imposed = case.pressure_drop() / ergun::custom_constants::L;
     let velocity_error = run.velocity / target - 1.0;
-    let gradient_error = run.gradient / ergun - 1.0;
+    let gradient_error = run.gradient / model - 1.0;
     println!(
         "   superficial velocity {:.5e} m/s against the target {target:.5e}: {:+.2} % (Re = {:.4})",
         run.velocity,
@@ -54,10 +56,12 @@ pub fn validate(case: &Case, dir: &Path, bound: f64) -> Result<bool, DriverError
         case.re * (1.0 + velocity_error)
     );
     println!(
-        "   pressure gradient in the fluid {:.5e} Pa/m (imposed ΔP/L {imposed:.5e}): against \
-         Ergun at the measured U {ergun:.5e}: {:+.2} %, against Darcy {darcy:.5e}: {:+.2} %",
+        "   pressure gradient in the fluid {:.5e} Pa/m (imposed ΔP/L {imposed:.5e}): against this \
+         build's drag law at the measured U {model:.5e}: {:+.2} %; against Ergun's equation \
+         {ergun:.5e}: {:+.2} %; against Darcy {darcy:.5e}: {:+.2} %",
         run.gradient,
         100.0 * gradient_error,
+        100.0 * (run.gradient / ergun - 1.0),
         100.0 * (run.gradient / darcy - 1.0)
     );
     println!("{}", crate::coupled_speed(&run.report, n * n * n));

@@ -31,7 +31,6 @@ impl Row {
 }
 
 /// Write the rows as a CSV and draw the error (and the second measure) against x.
-#[allow(clippy::too_many_arguments)]
 fn report(
     dir: &Path,
     name: &str,
@@ -153,7 +152,13 @@ pub fn porous_block(
             ..Default::default()
         };
         let eps = case.lattice().2;
-        let s = porous_block::sink(&case, &dir.join(format!("porous_block_e{porosity}")))?;
+        let s = porous_block::sink(
+            &case,
+            &dir.join(format!(
+                "porous_block_{}_e{porosity}_nx{nx}",
+                if periodic { "periodic" } else { "column" }
+            )),
+        )?;
         let nominal = porous_block::reference_velocity(&case, eps);
         let seen = porous_block::reference_velocity(&case, s.seen);
         rows.push(Row {

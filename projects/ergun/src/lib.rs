@@ -43,7 +43,10 @@ use std::path::Path;
 #[cfg(not(all(feature = "LIQ_DEM", feature = "FIXED_DEM")))]
 compile_error!("the fixed bed needs LIQ_DEM and FIXED_DEM");
 
-/// The drag law of this build (ERGUN by default, or DI_FELICE).
+#[cfg(not(any(feature = "ERGUN", feature = "DI_FELICE")))]
+compile_error!("choose the drag law: ERGUN (the default) or DI_FELICE");
+
+/// The drag law of this build (ERGUN by default, or DI_FELICE, which wins if both are on).
 #[cfg(feature = "DI_FELICE")]
 pub type Drag = sphdem_core::coupling::drag::DiFelice;
 /// The drag law of this build.
@@ -128,7 +131,7 @@ pub fn driving_gradient(law: &impl DragLaw, eps: f64, u: f64) -> f64 {
 
 /// Ergun's equation for the pressure gradient across a packed bed at superficial velocity `u`:
 /// 150 (1 − ε)² μ U/(ε³ d²) + 1.75 (1 − ε) ρ U²/(ε³ d) (Ergun 1952); its first term is Darcy's
-/// law with the Carman–Kozeny permeability, returned second.
+/// law with the Blake–Kozeny permeability, returned second.
 pub fn ergun_gradient(eps: f64, u: f64) -> (f64, f64) {
     let (d, f) = (2.0 * DEM_RADIUS, water());
     let solid = 1.0 - eps;

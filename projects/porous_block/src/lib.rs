@@ -284,7 +284,7 @@ pub fn reference_velocity(case: &Case, eps: f64) -> f64 {
 /// A block run, measured.
 pub struct Sinking {
     /// Time after the release and the block's speed (downwards; periodic: the superficial slip
-    /// ε(v − ū) of the block through the fluid), at each output after it.
+    /// ε(ū − v) of the block through the fluid), at each output after it.
     pub samples: Vec<(f64, f64)>,
     /// The block's terminal speed: the [`steady_value`] of the second half of the samples.
     pub terminal: f64,

@@ -29,7 +29,8 @@ pub fn inviscid_growth_rate(lower: &Fluid, upper: &Fluid, g: f64, k: f64) -> f64
 /// + (4k³/n²)(α₁ν₁ − α₂ν₂)²(q₁ − k)(q₂ − k) = 0,
 ///
 /// with 1 the lower fluid, 2 the upper, α_i = ρ_i/(ρ₁ + ρ₂) and q_i = √(k² + n/ν_i), found by
-/// bisection (the left side is positive at small n and negative at √(Agk)).
+/// bisection (the left side is positive at small n and negative at √(Agk)); NaN if it does not
+/// change sign there (a light fluid above: no growth).
 pub fn viscous_growth_rate(lower: &Fluid, upper: &Fluid, g: f64, k: f64) -> f64 {
     let (nu1, nu2) = (
         lower.viscosity / lower.density,
@@ -45,6 +46,9 @@ pub fn viscous_growth_rate(lower: &Fluid, upper: &Fluid, g: f64, k: f64) -> f64 
             + (4.0 * k.powi(3) / (n * n)) * d * d * (q1 - k) * (q2 - k)
     };
     let (mut lo, mut hi) = (1e-9, inviscid_growth_rate(lower, upper, g, k));
+    if !(relation(lo) > 0.0 && relation(hi) < 0.0) {
+        return f64::NAN;
+    }
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
         if relation(mid) > 0.0 {

@@ -3,10 +3,11 @@
 //! The case of Robinson, Ramaioli & Luding (2014, section 4.3; `coupling-and-dem.md` §2.3): free
 //! grains (d = 100 µm, ρ_p = 2500 kg/m³, the column's soft linear spring) on a cubic lattice of
 //! porosity ε filling the upper half of the water in the column of projects/sediment, the whole
-//! layer shifted down by dz = R/4 (1 − cos 2πx/L)(1 − cos 2πy/L): one mode in x and y, of
-//! wavenumber k = 2√2 π/L. The column settles around the held layer, the layer is released, and
+//! layer shifted down by dz = R/4 (1 − cos 2πx/L)(1 − cos 2πy/L), whose term
+//! R/4 cos 2πx/L cos 2πy/L is the mode of wavenumber k = 2√2 π/L the estimates are for (the
+//! shift also holds cos 2πx/L and cos 2πy/L, of wavenumber 2π/L). The column settles around the held layer, the layer is released, and
 //! its lower face, a heavy suspension above clear fluid, is unstable. The amplitude of the mode
-//! (the crest-to-trough displacement of the layer's lower half) should grow at a
+//! (its displacement of the layer's lower half) should grow at a
 //! rate that the repo's scripts estimate from Chandrasekhar's dispersion relation for two viscous
 //! fluids, the suspension taken as a fluid of the mixture's density and a Krieger–Dougherty
 //! viscosity ([`chandrasekhar`]); its inviscid limit is √(Agk).
@@ -217,7 +218,8 @@ pub fn run(args: &RunArgs) -> Result<RunReport, DriverError> {
 
 /// A layer run, measured.
 pub struct Growth {
-    /// Time after the release and the mode's amplitude (m, [`amplitude_at`]: R at the start),
+    /// Time after the release and the k = 2√2π/L mode's amplitude (m, [`amplitude_at`]: R at
+    /// the start),
     /// at each output after it.
     pub samples: Vec<(f64, f64)>,
     /// The growth rate fitted to the samples while the amplitude is below LINEAR_AMPLITUDE/k.
@@ -228,11 +230,13 @@ pub struct Growth {
     pub report: RunReport,
 }
 
-/// The mode's amplitude at output `k` of the grains' run `base`: the crest-to-trough height
-/// difference 4a of the displacement z = z̄ − a (m(x, y) − 1) fitted by least squares to the
-/// grains of tags up to `last` (the lower half of the layer: the unstable face), with m the
-/// mode's shape. It is R at the start. Collective, so grains that leave the face one by one (the
-/// face's lowest grains settle faster than the layer) barely count.
+/// The amplitude at output `k` of the grains' run `base` of the mode of wavenumber 2√2π/L (the
+/// one the estimates are for): −4 times the least-squares coefficient c of
+/// z = z̄ + c cos(2πx/L) cos(2πy/L) over the grains of tags up to `last` (the lower half of the
+/// layer: the unstable face). The shift (1 − cos 2πx/L)(1 − cos 2πy/L) also holds the modes
+/// cos 2πx/L and cos 2πy/L of wavenumber 2π/L, which this projection leaves out (they are
+/// orthogonal to it on the lattice); it is R at the start. Collective, so grains that leave the
+/// face one by one (the face's lowest grains settle faster than the layer) barely count.
 fn amplitude_at(base: &str, k: u64, last: u64) -> Result<f64, DriverError> {
     let path = naming::output_vtu(base, k, 0);
     let vtu = Vtu::read(&path)?;
@@ -241,7 +245,7 @@ fn amplitude_at(base: &str, k: u64, last: u64) -> Result<f64, DriverError> {
     let r = vtu.points.as_ref().ok_or_else(bad)?.values.to_f64();
     let (mut zm, mut mm) = (0.0, 0.0);
     for (i, _) in tags.iter().enumerate().filter(|(_, t)| **t as u64 <= last) {
-        let m = mode(DVec3::new(r[3 * i], r[3 * i + 1], 0.0)) - 1.0;
+        let m = (2.0 * PI * r[3 * i] / L).cos() * (2.0 * PI * r[3 * i + 1] / L).cos();
         zm += r[3 * i + 2] * m;
         mm += m * m;
     }
@@ -303,7 +307,7 @@ pub fn grow(case: &Case, dir: &Path) -> Result<Growth, DriverError> {
     let linear: Vec<(f64, f64)> = samples
         .iter()
         .copied()
-        .take_while(|s| s.1 < LINEAR_AMPLITUDE / case.wavenumber())
+        .take_while(|s| s.1.abs() < LINEAR_AMPLITUDE / case.wavenumber())
         .collect();
     if linear.len() < 5 {
         return Err(DriverError::Usage(format!(

@@ -233,7 +233,8 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
         // with it (summed in order, then over the ranks, as the DEM's block mean)
         let block = if <C::Dem as DemScheme>::DEM_BLOCK && !held {
             let mut sum = [0.0; 4];
-            for (g, seen) in grains.locals()[..n].iter().zip(&self.seen) {
+            let moving = grains.locals()[..n].iter().zip(&self.seen);
+            for (g, seen) in moving.filter(|(g, _)| g.iam == Kind::Dem) {
                 let f = seen.as_ref().map_or(DVec3::ZERO, |at| force_now(g, at));
                 sum[0] += f.x;
                 sum[1] += f.y;

@@ -59,3 +59,68 @@ pub fn pressure_term<V: PairVector>(
     }
     pair.grad_w * (-m_b * s)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec3;
+
+    /// A pair with ∇_a W = (1, −2, 0.5) (the rest does not enter the pressure term).
+    fn pair() -> Pair<DVec3> {
+        Pair {
+            dr: DVec3::X,
+            r: 1.0,
+            dv: DVec3::ZERO,
+            grad_w: DVec3::new(1.0, -2.0, 0.5),
+            hbar: 1.0,
+        }
+    }
+
+    /// Both forms against the hand values: m_b = 2, P_a = 3, P_b = 5, ρ_a = 2, ρ_b = 4 give
+    /// s = 3/4 + 5/16 = 17/16 (Monaghan) and (3 + 5)/8 = 1 (density ratio), a_a = −m_b s ∇W.
+    #[test]
+    fn hand_values() {
+        let (m, pa, pb, ra, rb) = (2.0, 3.0, 5.0, 2.0, 4.0);
+        let grad = pair().grad_w;
+        for (ratio, s) in [(false, 17.0 / 16.0), (true, 1.0)] {
+            let (own_a, own_b) = (own_factor(pa, ra, ratio), own_factor(pb, rb, ratio));
+            let a = pressure_term(&pair(), m, own_a, own_b, ra, rb, ratio, None);
+            assert!((a + grad * (m * s)).length() < 1e-14, "{ratio}: {a}");
+        }
+    }
+
+    /// A constant pressure pushes a particle whose neighbours' density differs from its own in
+    /// Monaghan's form, and not in the density-ratio form when the neighbours stand for equal
+    /// volumes (m_b/ρ_b the same) on both sides: the term that made the porous block unstable.
+    #[test]
+    fn constant_pressure_at_a_density_jump() {
+        let p = 10.0;
+        // a at density 1 between b (density 1, at −x) and c (density 0.8, at +x), volumes 1
+        let (left, right) = (
+            Pair {
+                grad_w: DVec3::X,
+                ..pair()
+            },
+            Pair {
+                grad_w: -DVec3::X,
+                ..pair()
+            },
+        );
+        let total = |ratio: bool| {
+            let own = |rho: f64| own_factor(p, rho, ratio);
+            pressure_term(&left, 1.0, own(1.0), own(1.0), 1.0, 1.0, ratio, None)
+                + pressure_term(&right, 0.8, own(1.0), own(0.8), 1.0, 0.8, ratio, None)
+        };
+        // Monaghan: −(10 + 10) + 0.8 (10 + 10/0.64) = 0.5 along x
+        assert!(
+            (total(false) - 0.5 * DVec3::X).length() < 1e-12,
+            "Monaghan: {}",
+            total(false)
+        );
+        assert!(
+            total(true).length() < 1e-14,
+            "density ratio: {}",
+            total(true)
+        );
+    }
+}

@@ -99,7 +99,8 @@ pub struct CouplingSetup<C: CouplingScheme, H> {
 /// restart STEP of NAME and the grains from that of NAME`Dem`, stepped together through
 /// [`Coupling`] to MAXTIME, the fluid's outputs under OUT and the grains' under OUT`Dem`. The
 /// grains take the fluid's split of the box; `walls` and `make` give the project's walls and
-/// coupling from the fluid's parameters. Bit-identical on any number of threads and ranks.
+/// coupling from the fluid's parameters. Bit-identical on any number of threads and ranks
+/// (`DEM_BLOCK`: of threads; its block mean adds the ranks' partial sums).
 pub fn run_coupled<C, H>(
     args: &RunArgs,
     walls: impl FnOnce(&Params) -> Vec<Wall>,
