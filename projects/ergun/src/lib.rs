@@ -23,9 +23,7 @@ pub mod custom_constants;
 
 use custom_constants::*;
 use glam::DVec3;
-use sediment::Column;
 use sphdem_core::coupling::drag::{sphere_volume, DragLaw, Fluid};
-use sphdem_core::coupling::scheme::CouplingScheme;
 use sphdem_core::coupling::terminal::stokes_relaxation_time;
 use sphdem_core::dem::contact::{Coulomb, Linear, RollingResistance};
 use sphdem_core::dem::params::DemParams;
@@ -64,13 +62,7 @@ impl DemScheme for Bed {
 }
 
 /// The coupled scene with drag law `D`: the column's fluid scheme in the bed.
-pub struct BedScene<D>(std::marker::PhantomData<D>);
-
-impl<D: DragLaw + Default> CouplingScheme for BedScene<D> {
-    type Fluid = Column;
-    type Dem = Bed;
-    type Drag = D;
-}
+pub type BedScene<D> = sediment::Scene<Bed, D>;
 
 /// The run-time choices of `setup`.
 #[derive(clap::Args, Clone, Debug)]

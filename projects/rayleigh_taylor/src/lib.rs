@@ -20,9 +20,8 @@ pub mod chandrasekhar;
 use custom_constants::*;
 use glam::DVec3;
 use sediment::custom_constants::{DEM_DENS, DEM_RADIUS, GRAVITY, L};
-use sediment::{Column, FluidName};
-use sphdem_core::coupling::drag::{DragLaw, Fluid};
-use sphdem_core::coupling::scheme::CouplingScheme;
+use sediment::FluidName;
+use sphdem_core::coupling::drag::Fluid;
 use sphdem_core::dem::contact::Linear;
 use sphdem_core::dem::particle::DemParticle;
 use sphdem_core::dem::placement::{add_grid_dem_particles_spaced, fitted_lattice, Grains};
@@ -55,13 +54,7 @@ impl DemScheme for Layer {
 }
 
 /// The coupled scene with drag law `D`.
-pub struct LayerScene<D>(std::marker::PhantomData<D>);
-
-impl<D: DragLaw + Default> CouplingScheme for LayerScene<D> {
-    type Fluid = Column;
-    type Dem = Layer;
-    type Drag = D;
-}
+pub type LayerScene<D> = sediment::Scene<Layer, D>;
 
 /// The run-time choices of `setup`.
 #[derive(clap::Args, Clone, Debug)]

@@ -83,6 +83,16 @@ impl DemScheme for Grain {
     const COUPLED: bool = true;
 }
 
+/// A coupled scene in this project's fluid: the grains' scheme `G` and the drag law `D`, the
+/// switches at their defaults (the fixed bed's and the grain layer's scenes).
+pub struct Scene<G, D>(std::marker::PhantomData<(G, D)>);
+
+impl<G: DemScheme, D: DragLaw + Default> CouplingScheme for Scene<G, D> {
+    type Fluid = Column;
+    type Dem = G;
+    type Drag = D;
+}
+
 /// The coupled scene with drag law `D`, one-way (`ONE_WAY`: the fluid does not feel the grain)
 /// or two-way.
 pub struct SedimentWith<D, const ONE_WAY: bool>(std::marker::PhantomData<D>);
