@@ -27,7 +27,7 @@ use sphdem_core::coupling::scheme::CouplingScheme;
 use sphdem_core::coupling::terminal::di_felice_settling_velocity;
 use sphdem_core::dem::contact::Linear;
 use sphdem_core::dem::particle::DemParticle;
-use sphdem_core::dem::placement::{add_grid_dem_particles_spaced, fitted_lattice, Grains};
+use sphdem_core::dem::placement::{add_grid_dem_particles_spaced, fitted_lattice};
 use sphdem_core::dem::scheme::DemScheme;
 use sphdem_core::dem::wall::Wall;
 use sphdem_core::params::Params;
@@ -173,7 +173,7 @@ impl Case {
     /// to L over the spacing d (π/(6(1 − ε)))^(1/3) of the nominal porosity; and the block's
     /// actual porosity 1 − (π/6) d³/s³.
     pub fn lattice(&self) -> (usize, f64, f64) {
-        fitted_lattice(&grain_kind(), L, self.porosity)
+        fitted_lattice(&sediment::grain_kind(), L, self.porosity)
     }
 
     /// Check the values, one line each.
@@ -213,16 +213,7 @@ pub fn grains(case: &Case) -> Vec<DemParticle> {
             DVec3::new(L, L, case.top + 0.5 * s),
         )
     };
-    add_grid_dem_particles_spaced(&grain_kind(), min, max, s)
-}
-
-/// The block's grains: the paper's, tagged from 1.
-fn grain_kind() -> Grains {
-    Grains {
-        radius: DEM_RADIUS,
-        density: DEM_DENS,
-        first_tag: 1,
-    }
+    add_grid_dem_particles_spaced(&sediment::grain_kind(), min, max, s)
 }
 
 /// The fluid at rest around the block: the column's water (or, periodic, the cube's fluid in

@@ -24,7 +24,7 @@ use sediment::FluidName;
 use sphdem_core::coupling::drag::Fluid;
 use sphdem_core::dem::contact::Linear;
 use sphdem_core::dem::particle::DemParticle;
-use sphdem_core::dem::placement::{add_grid_dem_particles_spaced, fitted_lattice, Grains};
+use sphdem_core::dem::placement::{add_grid_dem_particles_spaced, fitted_lattice};
 use sphdem_core::dem::scheme::DemScheme;
 use sphdem_core::prelude::Particle;
 use sphdem_io::naming;
@@ -88,15 +88,6 @@ impl Default for Case {
     }
 }
 
-/// The grains: the paper's, tagged from 1.
-fn grain_kind() -> Grains {
-    Grains {
-        radius: DEM_RADIUS,
-        density: DEM_DENS,
-        first_tag: 1,
-    }
-}
-
 /// The growth-rate estimates of a case: the viscous (Chandrasekhar) and the inviscid one (1/s).
 #[derive(Copy, Clone, Debug)]
 pub struct Estimates {
@@ -121,7 +112,7 @@ impl Case {
 
     /// The lattice: n × n columns of spacing L/n, and its porosity.
     pub fn lattice(&self) -> (usize, f64, f64) {
-        fitted_lattice(&grain_kind(), L, self.porosity)
+        fitted_lattice(&sediment::grain_kind(), L, self.porosity)
     }
 
     /// The mode's wavenumber k = 2√2 π/L.
@@ -167,7 +158,7 @@ pub fn grains(case: &Case) -> Vec<DemParticle> {
         DVec3::new(0.0, 0.0, LAYER_BOTTOM - 0.5 * s),
         DVec3::new(L, L, LAYER_TOP + 0.5 * s),
     );
-    let mut layer = add_grid_dem_particles_spaced(&grain_kind(), min, max, s);
+    let mut layer = add_grid_dem_particles_spaced(&sediment::grain_kind(), min, max, s);
     for g in &mut layer {
         g.r.z -= SHIFT * DEM_RADIUS * mode(g.r);
     }

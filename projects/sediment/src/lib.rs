@@ -26,13 +26,14 @@ use sphdem_core::coupling::terminal::{settling_transient, stokes_relaxation_time
 use sphdem_core::dem::contact::{Coulomb, Linear, RollingResistance};
 use sphdem_core::dem::params::DemParams;
 use sphdem_core::dem::particle::DemParticle;
+use sphdem_core::dem::placement::Grains;
 use sphdem_core::dem::scheme::DemScheme;
 use sphdem_core::dem::wall::Wall;
 use sphdem_core::hooks::NoHooks;
 use sphdem_core::kernel::Wendland;
 use sphdem_core::params::Params;
 use sphdem_core::prelude::{Particle, Scheme};
-use sphdem_core::sph::eos::prb_for_sound_speed;
+use sphdem_core::sph::eos::{self, prb_for_sound_speed};
 use sphdem_io::{globals_file, naming, vtk::Vtu};
 use sphdem_mpi::driver::{
     grains_base, run_coupled, write_coupled_initial, CouplingSetup, DriverError, RunArgs,
@@ -261,9 +262,19 @@ pub fn fluid_lattice(
         .collect()
 }
 
-/// The density of pressure P by the Tait equation of `params`: ρ_0 (1 + P/B)^(1/γ).
+/// The density of pressure P by the Tait equation of `params` ([`eos::tait_density`]).
 pub fn tait_density(params: &Params, pressure: f64) -> f64 {
-    params.refd * (1.0 + pressure / params.prb).powf(1.0 / params.gamma)
+    eos::tait_density(pressure, params.prb, params.refd, params.gamma)
+}
+
+/// The paper's grains (d = 100 µm, ρ_p = 2500 kg/m³), tagged from 1: the kind the grid
+/// placements of the porous block and the grain layer use.
+pub fn grain_kind() -> Grains {
+    Grains {
+        radius: DEM_RADIUS,
+        density: DEM_DENS,
+        first_tag: 1,
+    }
 }
 
 /// DENS_DROP for a pressure drop `dp` across a periodic box in a fluid of porosity `eps`: the

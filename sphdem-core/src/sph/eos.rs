@@ -38,6 +38,11 @@ pub fn tait_pressure(dens: f64, prb: f64, refd: f64, gamma: Exponent) -> f64 {
     prb * (gamma.pow(dens / refd) - 1.0)
 }
 
+/// The density of pressure P by the Tait equation, its inverse: ρ = ρ0 (1 + P/B)^(1/γ).
+pub fn tait_density(pressure: f64, prb: f64, refd: f64, gamma: f64) -> f64 {
+    refd * (1.0 + pressure / prb).powf(1.0 / gamma)
+}
+
 /// Sound speed of the Tait equation, c² = dP/dρ = γB/ρ0 (ρ/ρ0)^{γ−1}.
 pub fn tait_sound_speed(dens: f64, prb: f64, refd: f64, gamma: f64) -> f64 {
     (gamma * prb / refd * (dens / refd).powf(gamma - 1.0)).sqrt()
