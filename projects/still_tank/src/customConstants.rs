@@ -16,8 +16,8 @@ pub const DENS: f64 = 1000.0; // water density (kg/m³)
 pub const REFD: f64 = 1000.0; // reference density of the EOS
 pub const GAMMA: f64 = 7.0; // EOS exponent
 pub const CSFAC: f64 = 10.0; // speed of sound over √(gH)
-pub const ALPHA: f64 = 0.3; // Monaghan's α: VISCOSITY = α c h / K_M (at 0.1 the side walls drive a circulation of 2e-3 √(gH))
-pub const HFAC: f64 = 1.5; // h = HFAC * PSEP (Wendland at 1.3 sums gradients 2.6 % short on a lattice)
+pub const ALPHA: f64 = 0.1; // Monaghan's α: VISCOSITY = α c h / K_M
+pub const HFAC: f64 = 2.0; // h = HFAC * PSEP (at 1.5 the compressed square lattice is shear-unstable: README)
 pub const BFAC: f64 = 1.0; // wall particle spacing over PSEP
 pub const CFL: f64 = 0.6; // CFL factor of the timestep
 pub const NX: usize = 40; // particles over the depth (PSEP = DEPTH / NX)

@@ -52,7 +52,7 @@ fn the_water_stays_at_rest_with_the_hydrostatic_pressure() {
             .all(|(r, &kind)| kind != 0.0 || (r[0] > 0.0 && r[0] < TANK_WIDTH && r[1] > 0.0));
         assert!(inside, "output {k}: a fluid particle is in a wall");
     }
-    // measured 0.30 % and 1.9e-4 √(gH)
+    // measured 0.12 % and 2.4e-4 √(gH)
     assert!(
         worst_p < 0.01,
         "the lowest layer's pressure is {:.3} % off",
