@@ -277,8 +277,17 @@ pub trait Fields<V: Vector>: Copy + Default + Send + Sync + 'static {
     fn from_columns(columns: &[Column], n: usize) -> Result<Vec<Self>, String>;
 }
 
+/// A field that files written before it existed lack: `name: Role (optional)` in
+/// [`declare_fields!`] reads such a file with the field's default.
+#[allow(non_camel_case_types)]
+pub enum Presence {
+    /// Missing from older files: read as the field's default.
+    optional,
+}
+
 /// Declare the fields of a particle type once: implements [`Fields`] for it. Each field is
-/// `name: Role`; `density_drop_if` says which particles take DENS_DROP.
+/// `name: Role`, or `name: Role (optional)` for a field that older files may lack (read as its
+/// default); `density_drop_if` says which particles take DENS_DROP.
 ///
 /// ```
 /// use glam::DVec2;
@@ -291,7 +300,7 @@ pub trait Fields<V: Vector>: Copy + Default + Send + Sync + 'static {
 /// declare_fields! {
 ///     impl[] Fields<DVec2> for Tracer;
 ///     density_drop_if |_p| false;
-///     fields { tag: Tag, r: Position, v: Velocity, age: Plain }
+///     fields { tag: Tag, r: Position, v: Velocity, age: Plain (optional) }
 /// }
 /// let p = Tracer { tag: 3, r: DVec2::new(0.9, 0.5), v: DVec2::X, age: 2.0 };
 /// let image = p.transformed(&Transform::periodic(0, -1.0, 0.0));
@@ -301,13 +310,19 @@ pub trait Fields<V: Vector>: Copy + Default + Send + Sync + 'static {
 /// assert_eq!(bytes.len(), Tracer::encoded_size());
 /// assert_eq!(Tracer::decode(&mut &bytes[..]), p);
 /// assert_eq!(Tracer::FIELDS[1], ("r", Role::Position));
+/// // a file without the optional `age` reads it as 0; without `v`, it is an error
+/// let columns = Tracer::columns(&[p]);
+/// let old: Vec<_> = columns.iter().filter(|c| c.name != "age").cloned().collect();
+/// assert_eq!(Tracer::from_columns(&old, 1).unwrap()[0], Tracer { age: 0.0, ..p });
+/// let broken: Vec<_> = columns.iter().filter(|c| c.name != "v").cloned().collect();
+/// assert_eq!(Tracer::from_columns(&broken, 1).unwrap_err(), "array v is missing");
 /// ```
 #[macro_export]
 macro_rules! declare_fields {
     (
         impl[$($g:tt)*] Fields<$v:ty> for $ty:ty;
         density_drop_if |$dp:ident| $drop:expr;
-        fields { $($field:ident : $role:ident),* $(,)? }
+        fields { $($field:ident : $role:ident $(($optional:ident))?),* $(,)? }
     ) => {
         impl<$($g)*> $crate::fields::Fields<$v> for $ty {
             const FIELDS: &'static [(&'static str, $crate::fields::Role)] =
@@ -368,19 +383,25 @@ macro_rules! declare_fields {
                 let mut ps = vec![Self::default(); n];
                 $(
                     let name = stringify!($field);
-                    let column = columns
-                        .iter()
-                        .find(|c| c.name == name)
-                        .ok_or_else(|| format!("array {name} is missing"))?;
-                    let want = $crate::fields::components::<$v, _>(&ps.first().copied()
-                        .unwrap_or_default().$field);
-                    if column.components != want || column.values.len() != n * want {
-                        return Err(format!(
-                            "array {name} does not have {n} tuples of {want} values"));
-                    }
-                    for (i, p) in ps.iter_mut().enumerate() {
-                        $crate::fields::Value::<$v>::read(&mut p.$field, &column.values, i)
-                            .map_err(|e| format!("array {name} {e}"))?;
+                    // a field marked `(optional)` keeps its default where the array is missing
+                    let optional = false $(|| matches!(
+                        $crate::fields::Presence::$optional, $crate::fields::Presence::optional))?;
+                    match columns.iter().find(|c| c.name == name) {
+                        None if optional => {}
+                        None => return Err(format!("array {name} is missing")),
+                        Some(column) => {
+                            let want = $crate::fields::components::<$v, _>(
+                                &ps.first().copied().unwrap_or_default().$field);
+                            if column.components != want || column.values.len() != n * want {
+                                return Err(format!(
+                                    "array {name} does not have {n} tuples of {want} values"));
+                            }
+                            for (i, p) in ps.iter_mut().enumerate() {
+                                $crate::fields::Value::<$v>::read(
+                                    &mut p.$field, &column.values, i)
+                                    .map_err(|e| format!("array {name} {e}"))?;
+                            }
+                        }
                     }
                 )*
                 Ok(ps)

@@ -22,7 +22,7 @@
 //! from a restart file continues bit for bit.
 
 use crate::boundary::dummy::{WallExtrapolation, WallState};
-use crate::boundary::Repulsion;
+use crate::boundary::BoundaryForce;
 use crate::data::ParticleData;
 use crate::error::SimError;
 use crate::globals::Globals;
@@ -137,6 +137,9 @@ impl<S: Scheme> Simulation<S> {
             )));
         }
         let support = <S::Kernel as KernelShape>::SUPPORT;
+        if let Some(BoundaryForce::Normal(normal)) = S::REPULSIVE_WALLS {
+            normal.check_reach(&particles, params.psep, support)?;
+        }
         let visc = ViscConsts::new::<S::Kernel, S::V>(params.viscosity, params.spsound)
             .with_alpha_artificial(S::ALPHA_ARTIFICIAL);
         let inv_w_psep = 1.0 / <S::Kernel as KernelShape>::k(1.0 / params.hfac);
@@ -362,19 +365,34 @@ impl<S: Scheme> Simulation<S> {
         dt
     }
 
-    /// The repulsive walls' force ([`crate::boundary::repulsive`]) on every fluid particle from
-    /// the boundary particles within its kernel's support, over the Verlet lists (which hold
-    /// every kind), added to `fb` and `f`.
-    fn repel(&mut self, repulsion: Repulsion) {
+    /// The repulsive walls' force ([`crate::boundary::repulsive`] or
+    /// [`crate::boundary::normal_repulsion`]) on every fluid particle from the boundary particles
+    /// within its kernel's support, over the Verlet lists (which hold every kind), added to `fb`
+    /// and `f`.
+    fn repel(&mut self, force: BoundaryForce) {
         let mut pushes = std::mem::take(&mut self.pushes);
+        let (psep, c) = (self.params.psep, self.params.spsound);
         self.data
             .gather(self.data.all(), &mut pushes, |_, a, neighbours| {
                 let mut f = S::V::ZERO;
                 if a.iam == Kind::Sph {
                     let kernel = KernelValue::new::<S::Kernel, S::V>(a.h);
                     for b in neighbours.filter(|b| b.p.iam == Kind::Boundary) {
-                        let w = kernel.w::<S::Kernel, f64>(b.r);
-                        f += repulsion.accel(b.dr, b.r, w, a.mass, b.p.mass);
+                        f += match force {
+                            BoundaryForce::MonaghanKajtar(repulsion) => {
+                                let w = kernel.w::<S::Kernel, f64>(b.r);
+                                repulsion.accel(b.dr, b.r, w, a.mass, b.p.mass)
+                            }
+                            BoundaryForce::Normal(normal) => normal.accel(
+                                b.dr,
+                                a.v - b.p.v,
+                                b.p.normal,
+                                a.mass,
+                                b.p.mass,
+                                psep,
+                                c,
+                            ),
+                        };
                     }
                 }
                 f

@@ -86,6 +86,9 @@ pub struct Particle<V: Vector> {
     /// The porosity ε, the fluid's volume fraction (1 without DEM grains; with `LIQ_DEM`, from
     /// the grains around the particle, [`crate::coupling::porosity`]).
     pub porosity: f64,
+    /// The seed's `norm1`: a repulsive boundary particle's unit wall normal, pointing into the
+    /// fluid ([`crate::boundary::normal_repulsion`]); zero for every other particle.
+    pub normal: V,
 }
 
 impl<V: Vector> Default for Particle<V> {
@@ -110,6 +113,7 @@ impl<V: Vector> Default for Particle<V> {
             press: 0.0,
             colour: 0.0,
             porosity: 1.0,
+            normal: V::ZERO,
         }
     }
 }
@@ -154,6 +158,7 @@ declare_fields! {
         press: Plain,
         colour: Plain,
         porosity: Plain,
+        normal: Displacement (optional),
     }
 }
 

@@ -35,9 +35,10 @@ pub trait Scheme: Send + Sync + 'static {
     /// velocity from the fluid around it (Adami, Hu & Adams 2012; [`crate::boundary::dummy`])
     /// instead of evolving its density by continuity, as the seed's do.
     const DUMMY_WALLS: bool = false;
-    /// The seed's `boundary` particles push the fluid away with Monaghan & Kajtar's force
-    /// (K, β) ([`crate::boundary::repulsive`]); `None`: no such particles, no such sum.
-    const REPULSIVE_WALLS: Option<crate::boundary::Repulsion> = None;
+    /// The seed's `boundary` particles push the fluid away with Monaghan & Kajtar's force (K, β)
+    /// ([`crate::boundary::repulsive`]) or with the seed's force along their wall normals
+    /// ([`crate::boundary::normal_repulsion`]); `None`: no such particles, no such sum.
+    const REPULSIVE_WALLS: Option<crate::boundary::BoundaryForce> = None;
     /// CORRECTED_GRADIENT: Bonet and Lok's corrected kernel gradient in the continuity
     /// equation ([`crate::sph::corrected_gradient`]; an extra sweep per step).
     const CORRECTED_GRADIENT: bool = false;

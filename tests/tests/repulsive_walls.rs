@@ -1,11 +1,14 @@
 //! Repulsive boundary particles (`REPULSIVE_WALLS`, Monaghan & Kajtar 2009): a block of water
 //! 0.1 m deep in a 2D box whose floor and sides are lines of boundary particles half a fluid
 //! spacing apart (β = 2) settles under gravity without any fluid particle reaching a wall's
-//! line, comes to rest, and is carried by the walls' force alone. The force's smoothness along a
-//! wall and round a corner is `boundary::repulsive`'s unit tests.
+//! line, comes to rest, and is carried by the walls' force alone; so does a block on the seed's
+//! walls with normals (`boundary::normal_repulsion`), one fluid spacing apart. The forces'
+//! smoothness along a wall and round a corner is the two modules' unit tests.
 
 use glam::DVec2;
-use sphdem_core::boundary::{wall_particles, Repulsion};
+use sphdem_core::boundary::{
+    boundary_box, boundary_particles, wall_particles, BoundaryForce, NormalRepulsion, Repulsion,
+};
 use sphdem_core::hooks::Gravity;
 use sphdem_core::kernel::{Normalised, Wendland};
 use sphdem_core::prelude::*;
@@ -38,18 +41,35 @@ impl Scheme for Tank {
     type Viscosity = Monaghan;
     const ANTICLUMPING: bool = false;
     // K = 1.5e-3 m²/s²: the floor holds the column's weight one spacing away (checked below)
-    const REPULSIVE_WALLS: Option<Repulsion> = Some(Repulsion {
+    const REPULSIVE_WALLS: Option<BoundaryForce> = Some(BoundaryForce::MonaghanKajtar(Repulsion {
         k: 1.5e-3,
         beta: 2.0,
-    });
+    }));
 }
 
-#[test]
-fn water_settles_on_a_repulsive_floor_without_crossing_it() {
-    // the strength: K = (g D/DX)/push(K = 1), the column's weight on its bottom row held by the
-    // floor one spacing below it
-    let k = G * DEPTH / DX / unit_push();
-    assert!((k / 1.5e-3 - 1.0).abs() < 0.02, "K should be {k:.4e}");
+/// The same tank with the seed's force along the walls' normals, its boundary particles a fluid
+/// spacing apart.
+struct SeedTank;
+impl Scheme for SeedTank {
+    type V = DVec2;
+    type Kernel = Wendland;
+    type Viscosity = Monaghan;
+    const ANTICLUMPING: bool = false;
+    const REPULSIVE_WALLS: Option<BoundaryForce> =
+        Some(BoundaryForce::Normal(NormalRepulsion { bfac: 1.0 }));
+}
+
+/// How the water settled: its closest approach to a wall's line over the run, its largest speed
+/// at the end over √(gD), and the walls' push over its weight.
+struct Settled {
+    closest: f64,
+    speed: f64,
+    lift: f64,
+}
+
+/// A block of water one spacing from the floor and the sides of a box of boundary particles
+/// `walls`, under gravity with the start-up damped until t = 0.45 s, run to 0.5 s.
+fn settle<S: Scheme<V = DVec2>>(walls: Vec<Particle<DVec2>>) -> Settled {
     let c = 10.0 * (G * DEPTH).sqrt();
     let mut params = Params::periodic_box(2, 20, 1.3);
     params.rmin = [-0.05, -0.05, 0.0];
@@ -64,7 +84,6 @@ fn water_settles_on_a_repulsive_floor_without_crossing_it() {
     params.damptime = 0.45;
     params.maxtime = 0.5;
     params.outstep = 50;
-    // the water one spacing from the floor and the sides
     let (nx, ny) = ((WIDTH / DX) as usize - 1, (DEPTH / DX) as usize);
     let mass = 1000.0 * DX * DX;
     let mut particles: Vec<_> = (0..nx * ny)
@@ -73,27 +92,14 @@ fn water_settles_on_a_repulsive_floor_without_crossing_it() {
             Particle::sph(n as u64 + 1, r, DVec2::ZERO, 1000.0, mass, H)
         })
         .collect();
-    let half = 0.5 * DX;
-    let floor = (0..=(WIDTH / half) as usize).map(|i| DVec2::new(i as f64 * half, 0.0));
-    let sides = (1..=(0.2 / half) as usize).flat_map(|i| {
-        [
-            DVec2::new(0.0, i as f64 * half),
-            DVec2::new(WIDTH, i as f64 * half),
-        ]
-    });
-    let sites: Vec<_> = floor.chain(sides).collect();
     let first = particles.len() as u64 + 1;
-    particles.extend(
-        wall_particles(&sites, DVec2::ZERO, 1000.0, half, H, first)
-            .into_iter()
-            .map(|p| Particle {
-                iam: Kind::Boundary,
-                ..p
-            }),
-    );
+    particles.extend(walls.into_iter().enumerate().map(|(k, p)| Particle {
+        tag: first + k as u64,
+        ..p
+    }));
     let halo = SerialHalo::new(params.boundaries::<DVec2>());
     let mut sim =
-        Simulation::<Tank>::new(particles, params, Globals::default(), Box::new(halo)).unwrap();
+        Simulation::<S>::new(particles, params, Globals::default(), Box::new(halo)).unwrap();
     let mut hooks = Gravity {
         g: DVec2::new(0.0, -G),
     };
@@ -108,21 +114,105 @@ fn water_settles_on_a_repulsive_floor_without_crossing_it() {
     let vmax = fluid().map(|p| p.v.length()).fold(0.0, f64::max);
     let lift = fluid().map(|p| p.mass * p.fb.y).sum::<f64>();
     let weight = fluid().map(|p| p.mass * G).sum::<f64>();
+    let settled = Settled {
+        closest: closest / DX,
+        speed: vmax / (G * DEPTH).sqrt(),
+        lift: lift / weight,
+    };
     eprintln!(
-        "closest {closest:.4}, vmax {vmax:.3e}, lift {:.4}",
-        lift / weight
+        "closest {:.4} DX, speed {:.3e} √(gD), lift {:.4}",
+        settled.closest, settled.speed, settled.lift
+    );
+    settled
+}
+
+/// The asserted bounds: no fluid particle within `gap` spacings of a wall's line, the water at
+/// rest (below 5 % of √(gD)) and carried by the walls (to 5 %).
+fn assert_settled(s: &Settled, gap: f64) {
+    assert!(
+        s.closest > gap,
+        "a fluid particle came {:.4} spacings from a wall's line",
+        s.closest
     );
     assert!(
-        closest > 0.25 * DX,
-        "a fluid particle came {closest:.4} from a wall's line"
+        s.speed < 0.05,
+        "the water still moves at {:.3e} √(gD)",
+        s.speed
     );
     assert!(
-        vmax < 0.05 * (G * DEPTH).sqrt(),
-        "the water still moves at {vmax:.3e} m/s"
-    );
-    assert!(
-        (lift / weight - 1.0).abs() < 0.05,
+        (s.lift - 1.0).abs() < 0.05,
         "the walls carry {:.4} of the weight",
-        lift / weight
+        s.lift
+    );
+}
+
+#[test]
+fn water_settles_on_a_repulsive_floor_without_crossing_it() {
+    // the strength: K = (g D/DX)/push(K = 1), the column's weight on its bottom row held by the
+    // floor one spacing below it
+    let k = G * DEPTH / DX / unit_push();
+    assert!((k / 1.5e-3 - 1.0).abs() < 0.02, "K should be {k:.4e}");
+    let half = 0.5 * DX;
+    let floor = (0..=(WIDTH / half) as usize).map(|i| DVec2::new(i as f64 * half, 0.0));
+    let sides = (1..=(0.2 / half) as usize).flat_map(|i| {
+        [
+            DVec2::new(0.0, i as f64 * half),
+            DVec2::new(WIDTH, i as f64 * half),
+        ]
+    });
+    let sites: Vec<_> = floor.chain(sides).collect();
+    let walls = wall_particles(&sites, DVec2::ZERO, 1000.0, half, H, 0)
+        .into_iter()
+        .map(|p| Particle {
+            iam: Kind::Boundary,
+            ..p
+        })
+        .collect();
+    // measured: closest 0.94 DX, 0.036 √(gD), lift 0.9998
+    assert_settled(&settle::<Tank>(walls), 0.25);
+}
+
+#[test]
+fn water_settles_on_the_seeds_normal_force_walls() {
+    // with c = 10√(gD) the floor's push 0.01c²·(2/3)/(q·DX) on the bottom row equals the weight
+    // it carries, g·D/DX, at q = 2/3: the water rests 2/3 of a spacing above the floor's line
+    // (measured: closest 0.678 DX, 0.044 √(gD) 50 ms after the damping, lift 1.0013)
+    let sites = boundary_box(
+        DVec2::ZERO,
+        DVec2::new(WIDTH, 0.2),
+        DX,
+        &[false, false, false, true],
+    )
+    .unwrap();
+    let walls = boundary_particles(&sites, 1000.0, DX, H, 0);
+    assert_settled(&settle::<SeedTank>(walls), 0.5);
+}
+
+#[test]
+fn the_seeds_force_needs_a_kernel_that_reaches_it() {
+    let sites = boundary_box(DVec2::ZERO, DVec2::new(WIDTH, 0.2), DX, &[false; 4]).unwrap();
+    let mut particles = vec![Particle::sph(
+        1,
+        DVec2::splat(0.1),
+        DVec2::ZERO,
+        1000.0,
+        0.1,
+        DX,
+    )];
+    particles.extend(boundary_particles(&sites, 1000.0, DX, DX, 2));
+    let mut params = Params::periodic_box(2, 20, 1.0);
+    params.rmin = [-0.05, -0.05, 0.0];
+    params.rmax = [WIDTH + 0.05, 0.25, 0.0];
+    params.periodic = [false; 3];
+    params.walls = [true; 6];
+    params.psep = DX;
+    let halo = SerialHalo::new(params.boundaries::<DVec2>());
+    let err = Simulation::<SeedTank>::new(particles, params, Globals::default(), Box::new(halo))
+        .err()
+        .expect("h = PSEP cannot reach 2.24 PSEP")
+        .to_string();
+    assert!(
+        err.contains("raise HFAC to at least 1.118") && err.contains("particle 1"),
+        "{err}"
     );
 }

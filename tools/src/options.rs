@@ -44,7 +44,7 @@ where
     const PARTICLE_SHIFTING: bool = Base::PARTICLE_SHIFTING;
     const LIQ_DEM: bool = Base::LIQ_DEM;
     const DUMMY_WALLS: bool = Base::DUMMY_WALLS;
-    const REPULSIVE_WALLS: Option<sphdem_core::boundary::Repulsion> = Base::REPULSIVE_WALLS;
+    const REPULSIVE_WALLS: Option<sphdem_core::boundary::BoundaryForce> = Base::REPULSIVE_WALLS;
     const CORRECTED_GRADIENT: bool = CORRECTED;
     const DELTA_SPH: Option<f64> = if DELTA_SPH { Some(DELTA) } else { None };
     const REINIT_DENS_EVERY_N_STEPS: Option<u64> = Base::REINIT_DENS_EVERY_N_STEPS;

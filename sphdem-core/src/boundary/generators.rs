@@ -248,9 +248,127 @@ pub fn wall_particles<V: Vector>(
         .collect()
 }
 
+/// The seed's repulsive boundary on the faces of the box [`lower`, `upper`] (for
+/// [`crate::boundary::normal_repulsion`]): on every face not marked `open` (as in
+/// [`box_walls`]), one layer of points lower + i·s on the face itself, edges and corners
+/// included, each with the face's unit normal into the box. Faces that meet share their edge
+/// points, each copy with its own face's normal, so every face's weights sum to one up to the
+/// corner. The box's sides must be whole numbers of spacings.
+pub fn boundary_box<V: Vector>(
+    lower: V,
+    upper: V,
+    spacing: f64,
+    open: &[bool],
+) -> Result<Vec<(V, V)>, SimError> {
+    let nd = V::NDIM;
+    let mut n = [0usize; 3];
+    for (d, n) in n.iter_mut().enumerate().take(nd) {
+        *n = whole_spacings(upper.get(d) - lower.get(d), spacing, "a side of the box")?;
+    }
+    let mut sites = Vec::new();
+    for d in 0..nd {
+        for (side, at) in [(0usize, lower.get(d)), (1, upper.get(d))] {
+            if open.get(2 * d + side).copied().unwrap_or(false) {
+                continue;
+            }
+            let mut normal = V::ZERO;
+            normal.set(d, if side == 0 { 1.0 } else { -1.0 });
+            // the lattice of the face: every axis but d, 0..=n
+            let count = |e: usize| if e < nd && e != d { n[e] + 1 } else { 1 };
+            for k in 0..count(2) {
+                for j in 0..count(1) {
+                    for i in 0..count(0) {
+                        let idx = [i, j, k];
+                        let mut r = lower;
+                        for (e, &ie) in idx.iter().enumerate().take(nd) {
+                            r.set(e, lower.get(e) + ie as f64 * spacing);
+                        }
+                        r.set(d, at);
+                        sites.push((r, normal));
+                    }
+                }
+            }
+        }
+    }
+    Ok(sites)
+}
+
+/// The seed's repulsive boundary along the segment from `a` to `b` in 2D (a whole number of
+/// spacings long): points a + i·s t, both ends included, with the unit normal `into_fluid`.
+pub fn boundary_line(
+    a: DVec2,
+    b: DVec2,
+    into_fluid: DVec2,
+    spacing: f64,
+) -> Result<Vec<(DVec2, DVec2)>, SimError> {
+    let n_along = whole_spacings((b - a).length(), spacing, "the wall's length")?;
+    let (t, n) = ((b - a).normalize(), into_fluid.normalize());
+    Ok((0..=n_along)
+        .map(|i| (a + t * (i as f64 * spacing), n))
+        .collect())
+}
+
+/// Repulsive boundary particles (kind boundary) at the `sites` (position, unit normal into the
+/// fluid), at rest, of density `dens` and mass dens·s^NDIM for spacing `spacing`, smoothing
+/// length `h`, tagged from `first_tag` on.
+pub fn boundary_particles<V: Vector>(
+    sites: &[(V, V)],
+    dens: f64,
+    spacing: f64,
+    h: f64,
+    first_tag: u64,
+) -> Vec<Particle<V>> {
+    let mass = dens * spacing.powi(V::NDIM as i32);
+    sites
+        .iter()
+        .enumerate()
+        .map(|(k, &(r, normal))| Particle {
+            iam: Kind::Boundary,
+            normal,
+            ..Particle::sph(first_tag + k as u64, r, V::ZERO, dens, mass, h)
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_boundary_box_has_its_faces_corners_shared() {
+        // 2D, 4 × 2 spacings, open top: floor 5 points, sides 3 each
+        let sites = boundary_box(
+            DVec2::ZERO,
+            DVec2::new(4.0, 2.0),
+            1.0,
+            &[false, false, false, true],
+        )
+        .unwrap();
+        assert_eq!(sites.len(), 5 + 3 + 3);
+        let at_origin: Vec<_> = sites.iter().filter(|s| s.0 == DVec2::ZERO).collect();
+        assert_eq!(
+            at_origin.len(),
+            2,
+            "the corner is on the floor and the left side"
+        );
+        assert!(sites.iter().all(|&(r, n)| {
+            (r.y == 0.0 && n == DVec2::Y)
+                || (r.x == 0.0 && n == DVec2::X)
+                || (r.x == 4.0 && n == -DVec2::X)
+        }));
+        // 3D closed unit cube of 2 spacings: 6 faces of 3 × 3
+        let cube = boundary_box(DVec3::ZERO, DVec3::ONE, 0.5, &[]).unwrap();
+        assert_eq!(cube.len(), 6 * 9);
+        assert!(
+            cube.iter()
+                .all(|&(r, n)| (r + n * 0.5).cmpge(DVec3::ZERO).all()
+                    && (r + n * 0.5).cmple(DVec3::ONE).all()),
+            "normals point into the box"
+        );
+        let line = boundary_line(DVec2::ZERO, DVec2::new(0.0, 3.0), DVec2::X, 1.0).unwrap();
+        assert_eq!(line.len(), 4);
+        assert!(boundary_line(DVec2::ZERO, DVec2::new(0.0, 2.5), DVec2::X, 1.0).is_err());
+    }
 
     #[test]
     fn layers_fill_the_support() {
