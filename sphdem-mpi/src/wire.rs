@@ -44,7 +44,7 @@ mod tests {
             k
         };
         let mut vector = || V::from_slice(&[next(), next(), next()]);
-        let [r, vhat, v, v0, f, fp, fv, fb, ff] = [(); 9].map(|_| vector());
+        let [r, vhat, v, v0, f, fp, fv, fb, ff, normal] = [(); 10].map(|_| vector());
         let mut next = || {
             k -= 3.5;
             k
@@ -68,6 +68,7 @@ mod tests {
             press: next(),
             colour: next(),
             porosity: next(),
+            normal,
         }
     }
 
@@ -79,8 +80,8 @@ mod tests {
         ];
         let mut bytes = Vec::new();
         encode(&ps, &mut bytes);
-        // tag (8), kind (4), 9 vectors and 7 scalars as f64
-        assert_eq!(bytes.len(), 3 * (8 + 4 + 8 * (9 * V::NDIM + 7)));
+        // tag (8), kind (4), 10 vectors and 7 scalars as f64
+        assert_eq!(bytes.len(), 3 * (8 + 4 + 8 * (10 * V::NDIM + 7)));
         let mut back = vec![Particle::default()];
         decode(&bytes, &mut back);
         assert_eq!(&back[1..], &ps[..]);

@@ -490,13 +490,25 @@ fn bench(nx: &[usize], hfac: f64, dir: &Path) -> Result<(), DriverError> {
         "error_final",
         "error_max",
         "ke_error",
+        "bytes_per_particle",
     ];
     csv.write_record(header).map_err(|e| io_err(&csv_path, e))?;
     println!(
-        "{:>5} {:>9} {:>7} {:>9} {:>14} {:>11} {:>11} {:>10}",
-        "nx", "particles", "steps", "time [s]", "part-steps/s", "err(t=2)", "max|err|", "KE err"
+        "{:>5} {:>9} {:>7} {:>9} {:>14} {:>11} {:>11} {:>10} {:>11}",
+        "nx",
+        "particles",
+        "steps",
+        "time [s]",
+        "part-steps/s",
+        "err(t=2)",
+        "max|err|",
+        "KE err",
+        "B/particle"
     );
     let (mut errs, mut points) = (Vec::new(), Vec::new());
+    // the peak resident memory after the previous run, and its particles
+    let mut before: Option<(u64, usize)> = None;
+    let mut per_particle = None;
     for &n in nx {
         let case = Case {
             nx: n,
@@ -509,6 +521,16 @@ fn bench(nx: &[usize], hfac: f64, dir: &Path) -> Result<(), DriverError> {
         let worst = (1..d.time.len())
             .map(|i| d.max_v_error(i).abs())
             .fold(0.0, f64::max);
+        // memory: the growth of the peak resident memory over the growth in particles
+        let peak = peak_resident_bytes();
+        let bytes = match (peak, before) {
+            (Some(now), Some((then, m))) if d.particles > m && now > then => {
+                Some((now - then) as f64 / (d.particles - m) as f64)
+            }
+            _ => None,
+        };
+        before = peak.map(|p| (p, d.particles));
+        per_particle = bytes.or(per_particle);
         let row = [
             n as f64,
             d.particles as f64,
@@ -518,9 +540,10 @@ fn bench(nx: &[usize], hfac: f64, dir: &Path) -> Result<(), DriverError> {
             d.final_error(),
             worst,
             d.energy_error(last),
+            bytes.unwrap_or(f64::NAN),
         ];
         println!(
-            "{:>5} {:>9} {:>7} {:>9.2} {:>14.3e} {:>+10.3}% {:>10.3}% {:>+9.3}%",
+            "{:>5} {:>9} {:>7} {:>9.2} {:>14.3e} {:>+10.3}% {:>10.3}% {:>+9.3}% {:>11}",
             n,
             d.particles,
             d.steps,
@@ -528,9 +551,12 @@ fn bench(nx: &[usize], hfac: f64, dir: &Path) -> Result<(), DriverError> {
             row[4],
             100.0 * row[5],
             100.0 * row[6],
-            100.0 * row[7]
+            100.0 * row[7],
+            bytes.map_or("-".into(), |b| format!("{b:.0}"))
         );
-        csv.write_record(row.iter().map(|x| format!("{x:.6e}")))
+        // a run with nothing to compare its memory with leaves that cell empty
+        let cell = |x: &f64| if x.is_nan() { String::new() } else { format!("{x:.6e}") };
+        csv.write_record(row.iter().map(cell))
             .map_err(|e| io_err(&csv_path, e))?;
         errs.push(worst);
         points.push(figures::BenchPoint {
@@ -543,6 +569,13 @@ fn bench(nx: &[usize], hfac: f64, dir: &Path) -> Result<(), DriverError> {
     if nx.len() > 1 {
         println!("observed order of max|err| in nx: {:.2}", order(nx, &errs));
     }
+    if let Some(b) = per_particle {
+        println!(
+            "memory: {b:.0} bytes per particle (2D; the peak resident memory's growth between \
+             the two largest runs, outputs included): 24 GB hold about {:.1e} particles",
+            24e9 / b
+        );
+    }
     let png = dir.join("bench_taylor_green.png");
     let title =
         format!(
@@ -553,6 +586,15 @@ fn bench(nx: &[usize], hfac: f64, dir: &Path) -> Result<(), DriverError> {
     figures::bench(&png, &title, &points)?;
     println!("csv: {}\nplot: {}", csv_path.display(), png.display());
     Ok(())
+}
+
+/// The process's peak resident memory (VmHWM in /proc/self/status, Linux), in bytes; `None`
+/// where the file is not there.
+fn peak_resident_bytes() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib * 1024)
 }
 
 fn stress(

@@ -38,7 +38,7 @@ use crate::cross::CrossLists;
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
 use crate::dem::scheme::DemScheme;
-use crate::dem::simulation::DemSimulation;
+use crate::dem::simulation::{block_acceleration, DemSimulation};
 use crate::error::SimError;
 use crate::halo::Carried;
 use crate::hooks::{CustomOutput, CustomSim, NoHooks};
@@ -230,19 +230,14 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
                 + drag.force(&fluid_constants, d, at.porosity, at.velocity - g.v)
         };
         // DEM_BLOCK: every grain moves with the block's mean acceleration, and is predicted
-        // with it (summed in order, then over the ranks, as the DEM's block mean)
+        // with it (summed over the ranks independently of the split, as the DEM's block mean)
         let block = if <C::Dem as DemScheme>::DEM_BLOCK && !held {
-            let mut sum = [0.0; 4];
             let moving = grains.locals()[..n].iter().zip(&self.seen);
-            for (g, seen) in moving.filter(|(g, _)| g.iam == Kind::Dem) {
+            let forces = moving.filter(|(g, _)| g.iam == Kind::Dem).map(|(g, seen)| {
                 let f = seen.as_ref().map_or(DVec3::ZERO, |at| force_now(g, at));
-                sum[0] += f.x;
-                sum[1] += f.y;
-                sum[2] += f.z;
-                sum[3] += g.mass;
-            }
-            grains.halo().sum_all(&mut sum);
-            Some(DVec3::new(sum[0], sum[1], sum[2]) / sum[3])
+                (f, g.mass)
+            });
+            Some(block_acceleration(grains.halo(), forces))
         } else {
             None
         };

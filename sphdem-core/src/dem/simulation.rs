@@ -23,6 +23,7 @@ use super::wall::Wall;
 use crate::data::ParticleData;
 use crate::error::SimError;
 use crate::globals::Globals;
+use crate::halo::exact_sum::split_independent_sum;
 use crate::halo::Halo;
 use crate::neighbours::Located;
 use crate::params::Params;
@@ -730,8 +731,9 @@ impl<S: DemScheme> DemSimulation<S> {
     }
 
     /// `DEM_BLOCK`: every moving grain takes the mean acceleration of all (summed over the ranks)
-    /// and no rotation, so the grains move as one rigid block. The sum over ranks adds the ranks'
-    /// partial sums, so a block run is bit-identical on any number of threads but not of ranks.
+    /// and no rotation, so the grains move as one rigid block. The sum is split-independent
+    /// ([`crate::halo::exact_sum`]), so a block run is bit-identical on any number of threads
+    /// and ranks.
     fn block_motion(&mut self) {
         let n = self.work.contacts.len();
         let (motion, bodies) = (&mut self.work.motion[..n], &self.work.bodies[..n]);
@@ -751,16 +753,20 @@ impl<S: DemScheme> DemSimulation<S> {
 /// its body), summed over the ranks: the acceleration of a rigid block.
 fn block_mean<'a>(
     halo: &dyn Halo<DVec3, DemParticle>,
-    grains: impl Iterator<Item = (DVec3, &'a Body)>,
+    grains: impl Iterator<Item = (DVec3, &'a Body)> + Clone,
 ) -> DVec3 {
-    let mut sum = [0.0; 4];
-    for (a, b) in grains.filter(|(_, b)| b.iam == Kind::Dem) {
-        sum[0] += a.x * b.mass;
-        sum[1] += a.y * b.mass;
-        sum[2] += a.z * b.mass;
-        sum[3] += b.mass;
-    }
-    halo.sum_all(&mut sum);
+    let moving = grains.filter(|(_, b)| b.iam == Kind::Dem);
+    block_acceleration(halo, moving.map(|(a, b)| (a * b.mass, b.mass)))
+}
+
+/// The acceleration Σf/Σm of a rigid block from the force f and mass m of each of this rank's
+/// grains in it, summed over the ranks independently of the split
+/// ([`crate::halo::exact_sum::split_independent_sum`]).
+pub fn block_acceleration(
+    halo: &dyn Halo<DVec3, DemParticle>,
+    grains: impl Iterator<Item = (DVec3, f64)> + Clone,
+) -> DVec3 {
+    let sum = split_independent_sum(halo, grains.map(|(f, m)| [f.x, f.y, f.z, m]));
     DVec3::new(sum[0], sum[1], sum[2]) / sum[3]
 }
 

@@ -10,6 +10,7 @@
 //! (original-behaviour.md section 2.4).
 
 mod carried;
+pub mod exact_sum;
 mod exchange;
 mod face;
 mod serial;
