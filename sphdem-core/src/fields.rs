@@ -278,7 +278,9 @@ pub trait Fields<V: Vector>: Copy + Default + Send + Sync + 'static {
 }
 
 /// Declare the fields of a particle type once: implements [`Fields`] for it. Each field is
-/// `name: Role`; `density_drop_if` says which particles take DENS_DROP.
+/// `name: Role`, or `name: Role (optional)` for a field added after files were written: a file
+/// without its column still reads, the field taking its `Default` value. `density_drop_if` says
+/// which particles take DENS_DROP.
 ///
 /// ```
 /// use glam::DVec2;
@@ -307,7 +309,7 @@ macro_rules! declare_fields {
     (
         impl[$($g:tt)*] Fields<$v:ty> for $ty:ty;
         density_drop_if |$dp:ident| $drop:expr;
-        fields { $($field:ident : $role:ident),* $(,)? }
+        fields { $($field:ident : $role:ident $(($optional:ident))?),* $(,)? }
     ) => {
         impl<$($g)*> $crate::fields::Fields<$v> for $ty {
             const FIELDS: &'static [(&'static str, $crate::fields::Role)] =
@@ -368,24 +370,37 @@ macro_rules! declare_fields {
                 let mut ps = vec![Self::default(); n];
                 $(
                     let name = stringify!($field);
-                    let column = columns
-                        .iter()
-                        .find(|c| c.name == name)
-                        .ok_or_else(|| format!("array {name} is missing"))?;
-                    let want = $crate::fields::components::<$v, _>(&ps.first().copied()
-                        .unwrap_or_default().$field);
-                    if column.components != want || column.values.len() != n * want {
-                        return Err(format!(
-                            "array {name} does not have {n} tuples of {want} values"));
-                    }
-                    for (i, p) in ps.iter_mut().enumerate() {
-                        $crate::fields::Value::<$v>::read(&mut p.$field, &column.values, i)
-                            .map_err(|e| format!("array {name} {e}"))?;
+                    let optional = false $(|| $crate::__optional_field!($optional))?;
+                    match columns.iter().find(|c| c.name == name) {
+                        None if optional => {}
+                        None => return Err(format!("array {name} is missing")),
+                        Some(column) => {
+                            let want = $crate::fields::components::<$v, _>(&ps.first()
+                                .copied().unwrap_or_default().$field);
+                            if column.components != want || column.values.len() != n * want {
+                                return Err(format!(
+                                    "array {name} does not have {n} tuples of {want} values"));
+                            }
+                            for (i, p) in ps.iter_mut().enumerate() {
+                                $crate::fields::Value::<$v>::read(
+                                    &mut p.$field, &column.values, i)
+                                    .map_err(|e| format!("array {name} {e}"))?;
+                            }
+                        }
                     }
                 )*
                 Ok(ps)
             }
         }
+    };
+}
+
+/// The marker `(optional)` of a field in [`declare_fields!`]: `true`, and no other word.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __optional_field {
+    (optional) => {
+        true
     };
 }
 

@@ -86,10 +86,13 @@ pub struct Particle<V: Vector> {
     /// The porosity ε, the fluid's volume fraction (1 without DEM grains; with `LIQ_DEM`, from
     /// the grains around the particle, [`crate::coupling::porosity`]).
     pub porosity: f64,
+    /// The grad-h factor Ω of `VAR_H` ([`crate::sph::grad_h`]) of the last sum that computed it
+    /// (1 without `VAR_H`).
+    pub omega: f64,
 }
 
 impl<V: Vector> Default for Particle<V> {
-    /// A particle with every field zero, of kind `Sph`, in clear fluid (ε = 1).
+    /// A particle with every field zero, of kind `Sph`, in clear fluid (ε = 1), Ω = 1.
     fn default() -> Self {
         Particle {
             r: V::ZERO,
@@ -110,6 +113,7 @@ impl<V: Vector> Default for Particle<V> {
             press: 0.0,
             colour: 0.0,
             porosity: 1.0,
+            omega: 1.0,
         }
     }
 }
@@ -154,6 +158,7 @@ declare_fields! {
         press: Plain,
         colour: Plain,
         porosity: Plain,
+        omega: Plain (optional),
     }
 }
 
@@ -211,4 +216,28 @@ pub fn if_sph_or_sph_boundary<V: Vector>(p: &Particle<V>) -> bool {
 #[inline(always)]
 pub fn if_all<V: Vector>(_p: &Particle<V>) -> bool {
     true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fields::Fields;
+    use glam::DVec2;
+
+    /// Columns written before `omega` existed (a restart of an older build) still read, with
+    /// Ω = 1; a column that is not optional is still required.
+    #[test]
+    fn columns_without_omega_read_with_omega_one() {
+        let mut p = Particle::sph(5, DVec2::new(0.1, 0.2), DVec2::X, 1000.0, 0.01, 0.02);
+        p.omega = 0.97;
+        let columns = Particle::columns(&[p]);
+        let read = |skip: &str| {
+            let kept: Vec<_> = columns.iter().filter(|c| c.name != skip).cloned().collect();
+            Particle::<DVec2>::from_columns(&kept, 1)
+        };
+        assert_eq!(read("").unwrap(), vec![p]);
+        let old = read("omega").unwrap();
+        assert_eq!(old[0], Particle { omega: 1.0, ..p });
+        assert_eq!(read("dens").unwrap_err(), "array dens is missing");
+    }
 }

@@ -68,6 +68,7 @@ mod tests {
             press: next(),
             colour: next(),
             porosity: next(),
+            omega: next(),
         }
     }
 
@@ -79,8 +80,8 @@ mod tests {
         ];
         let mut bytes = Vec::new();
         encode(&ps, &mut bytes);
-        // tag (8), kind (4), 9 vectors and 7 scalars as f64
-        assert_eq!(bytes.len(), 3 * (8 + 4 + 8 * (9 * V::NDIM + 7)));
+        // tag (8), kind (4), 9 vectors and 8 scalars as f64
+        assert_eq!(bytes.len(), 3 * (8 + 4 + 8 * (9 * V::NDIM + 8)));
         let mut back = vec![Particle::default()];
         decode(&bytes, &mut back);
         assert_eq!(&back[1..], &ps[..]);
