@@ -22,6 +22,10 @@ pub struct ParticleData<V: Vector, P: Species<V> = Particle<V>> {
     lists: VerletLists,
     r_build: Vec<V>,
     skin: f64,
+    /// The largest h over all ranks at the last rebuild.
+    h_build: f64,
+    /// Whether h may change between rebuilds ([`ParticleData::set_variable_h`]).
+    variable_h: bool,
     scratch: Vec<P>,
     support: f64,
     ghost_margin: f64,
@@ -51,6 +55,8 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
             lists: VerletLists::default(),
             r_build: Vec::new(),
             skin: 0.0,
+            h_build: 0.0,
+            variable_h: false,
             scratch: Vec::new(),
             support,
             ghost_margin: 0.0,
@@ -66,6 +72,15 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
     /// own cutoff needs, e.g. the DEM grains seen by the fluid within the coupling radius.
     pub fn set_ghost_margin(&mut self, margin: f64) {
         self.ghost_margin = margin;
+    }
+
+    /// Let the smoothing lengths change between rebuilds (`VAR_H`): then the lists also count as
+    /// stale once a growing h could bring a pair into range, when 2·(largest displacement) +
+    /// support·(h_max − h_max at the rebuild) reaches the Verlet skin. A pair within
+    /// support·max(h_a, h_b) now was within that plus 2·(displacement) at the rebuild, so inside
+    /// the lists' radius support·h_max + skin.
+    pub fn set_variable_h(&mut self, variable: bool) {
+        self.variable_h = variable;
     }
 
     /// The particles this rank owns.
@@ -429,7 +444,16 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         if !moved.is_finite() {
             self.check_finite()?;
         }
-        if self.lists_hold(moved) {
+        let grown = if self.variable_h {
+            let local = self.particles[..self.n_local]
+                .par_iter()
+                .map(|p| p.smoothing_length())
+                .reduce(|| f64::MIN_POSITIVE, f64::max);
+            (-self.halo.min_all(-local) - self.h_build).max(0.0)
+        } else {
+            0.0
+        };
+        if self.lists_hold(moved + 0.5 * self.support * grown) {
             self.timed_sync();
             Ok(())
         } else {
@@ -479,6 +503,7 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
             .map(|p| p.smoothing_length())
             .fold(f64::MIN_POSITIVE, f64::max);
         let hmax = -self.halo.min_all(-hmax_local);
+        self.h_build = hmax;
         self.skin = 0.2 * self.support * hmax;
         let reach = self.support * hmax + self.skin;
         let (lower, upper) = self.halo.sub_domain();

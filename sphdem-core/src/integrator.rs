@@ -10,6 +10,11 @@
 //!   corrected ∇W of [`crate::sph::corrected_gradient`]);  ρ += δ1/2·dρ/dt;
 //!   with `PARTICLE_SHIFTING`, the particle shift (its sums come from the same neighbour sweep).
 //!
+//! With `VAR_H` ([`crate::sph::grad_h`]) h = HFAC (m/ρ)^{1/d} is set again after each half update
+//! of ρ (after the reinitialisation and the shift), the grad-h factors Ω are computed in a sweep
+//! before the midpoint forces (and within the continuity sum), and the pressure force and
+//! continuity equation take their grad-h forms.
+//!
 //! "Rebuild" refreshes the ghosts and reuses the Verlet lists while no particle has moved more
 //! than half their skin; otherwise it migrates, re-sorts and rebuilds everything. Both pair
 //! sums run unfiltered through the near lists (the Verlet candidates within a 5 % skin of the
@@ -38,6 +43,7 @@ use crate::sph::continuity::dddt_term;
 use crate::sph::corrected_gradient::{CorrectionSums, GradientCorrection};
 use crate::sph::density_diffusion::diffusion_term;
 use crate::sph::eos::{tait_pressure, Exponent};
+use crate::sph::grad_h::{self, omega, omega_term, smoothing_length};
 use crate::sph::pair_state::{EndState, ForceState};
 use crate::sph::pressure::pressure_term;
 use crate::sph::reinit::{self, DensityReinit};
@@ -61,6 +67,15 @@ struct ForceSum<V: Vector> {
     hbar: f64,
 }
 
+/// What the end-of-step sum produces for one particle.
+#[derive(Copy, Clone, Debug, Default)]
+struct EndSum<V: Vector> {
+    dddt: f64,
+    /// Ω at the end state (`VAR_H`).
+    omega: f64,
+    shift: ShiftSums<V>,
+}
+
 /// Whether `p`'s density evolves by continuity: a fluid particle, or an sphBoundary particle
 /// unless the walls are dummies, whose density comes from the fluid's pressure.
 #[inline(always)]
@@ -81,7 +96,9 @@ pub struct Simulation<S: Scheme> {
     /// The near lists every pair sum runs through.
     near: NearLists<S::V>,
     end_states: Vec<EndState<S::V>>,
-    end_sums: Vec<(f64, ShiftSums<S::V>)>,
+    end_sums: Vec<EndSum<S::V>>,
+    /// Ω of each local particle (`VAR_H`), before the midpoint forces.
+    omegas: Vec<f64>,
     reinit: DensityReinit<S::V>,
     corrections: Vec<GradientCorrection>,
     /// The state each local wall particle takes from the fluid (dummy walls; `None` for the
@@ -94,9 +111,9 @@ pub struct Simulation<S: Scheme> {
 
 /// The symmetrised pair quantities of (a, b) for kernel `K` (of one pair, or of two side by side),
 /// with a's kernel factors `ka` (h_a included) and velocity `vhat_a`, b's smoothing length `h_b`
-/// and velocity `vhat_b`: ∇W_ab = r_ab (F(r, h_a) + F(r, h_b))/2 and h̄ = (h_a + h_b)/2. With
-/// `EQUAL_H` (h_b = h_a for every pair of the sweep) these are F(r, h_a) and h_a, the same values
-/// without reading h_b.
+/// and velocity `vhat_b`: ∇W_ab = r_ab (F(r, h_a) + F(r, h_b))/2 and h̄ = (h_a + h_b)/2, and the
+/// one-sided factors [F(r, h_a), F(r, h_b)] (for `VAR_H`). With `EQUAL_H` (h_b = h_a for every
+/// pair of the sweep) these are F(r, h_a) and h_a, the same values without reading h_b.
 #[inline(always)]
 fn pair<K: Normalised<V>, V: Vector, W: crate::lanes::PairVector, const EQUAL_H: bool>(
     ka: &ScaledKernel<W::R>,
@@ -105,18 +122,42 @@ fn pair<K: Normalised<V>, V: Vector, W: crate::lanes::PairVector, const EQUAL_H:
     vhat_b: W,
     dr: W,
     r: W::R,
-) -> Pair<W> {
-    let f = if EQUAL_H {
-        ka.f::<K>(r)
+) -> (Pair<W>, [W::R; 2]) {
+    let f_a = ka.f::<K>(r);
+    let f_b = if EQUAL_H {
+        f_a
     } else {
-        (ka.f::<K>(r) + ScaledKernel::new::<K, V>(h_b).f::<K>(r)) * 0.5
+        ScaledKernel::new::<K, V>(h_b).f::<K>(r)
     };
-    Pair {
+    let f = if EQUAL_H { f_a } else { (f_a + f_b) * 0.5 };
+    let pair = Pair {
         dr,
         r,
         dv: vhat_a - vhat_b,
         grad_w: dr * f,
         hbar: if EQUAL_H { ka.h } else { (ka.h + h_b) * 0.5 },
+    };
+    (pair, [f_a, f_b])
+}
+
+/// The kernel gradient of a's continuity sum: ∇_a W_ab(h_a) = r_ab F(r, h_a) with `VAR_H`
+/// ([`crate::sph::grad_h`]), else the symmetrised one.
+#[inline(always)]
+fn continuity_gradient<S: Scheme, W: crate::lanes::PairVector>(pair: &Pair<W>, f_a: W::R) -> W {
+    if S::VAR_H {
+        pair.dr * f_a
+    } else {
+        pair.grad_w
+    }
+}
+
+/// With `VAR_H`, h = HFAC (m/ρ)^{1/d} for every local particle in the SPH sums.
+fn follow_density<S: Scheme>(data: &mut ParticleData<S::V>, hfac: f64) {
+    if S::VAR_H {
+        data.locals_mut()
+            .par_iter_mut()
+            .filter(|p| if_sph_or_sph_boundary(p))
+            .for_each(|p| p.h = smoothing_length(hfac, p.mass, p.dens, S::V::NDIM));
     }
 }
 
@@ -140,6 +181,13 @@ impl<S: Scheme> Simulation<S> {
         let visc = ViscConsts::new::<S::Kernel, S::V>(params.viscosity, params.spsound)
             .with_alpha_artificial(S::ALPHA_ARTIFICIAL);
         let inv_w_psep = 1.0 / <S::Kernel as KernelShape>::k(1.0 / params.hfac);
+        if S::VAR_H && S::LIQ_DEM {
+            return Err(SimError::Config(
+                "VAR_H does not work with LIQ_DEM (the superficial density does not set a \
+                 particle's volume); turn one of them off in the project's Scheme"
+                    .into(),
+            ));
+        }
         let mut sim = Simulation {
             data: ParticleData::new(particles, support, halo, globals),
             params,
@@ -150,12 +198,15 @@ impl<S: Scheme> Simulation<S> {
             near: NearLists::default(),
             end_states: Vec::new(),
             end_sums: Vec::new(),
+            omegas: Vec::new(),
             reinit: DensityReinit::default(),
             corrections: Vec::new(),
             walls: Vec::new(),
             pushes: Vec::new(),
             _scheme: PhantomData,
         };
+        follow_density::<S>(&mut sim.data, sim.params.hfac);
+        sim.data.set_variable_h(S::VAR_H);
         sim.data.rebuild()?;
         Ok(sim)
     }
@@ -227,6 +278,7 @@ impl<S: Scheme> Simulation<S> {
             self.reinit
                 .apply::<S::Kernel>(&mut self.data, S::REINIT_DENS_MLS)?;
         }
+        follow_density::<S>(&mut self.data, self.params.hfac);
         Ok(())
     }
 
@@ -277,12 +329,16 @@ impl<S: Scheme> Simulation<S> {
             .locals_mut()
             .par_iter_mut()
             .zip(self.end_sums.par_iter())
-            .for_each(|(p, (dddt, s))| {
-                p.dddt = *dddt;
+            .for_each(|(p, sum)| {
+                p.dddt = sum.dddt;
                 if if_sph_or_sph_boundary(p) {
                     p.dens += p.dddt * half;
                 }
+                if S::VAR_H && evolves_density::<S>(p) {
+                    p.omega = sum.omega;
+                }
                 if S::PARTICLE_SHIFTING && p.iam == Kind::Sph {
+                    let s = &sum.shift;
                     let dr = s.displacement(coeff, p.h, max_len);
                     p.v += s.velocity_change(dr);
                     p.vhat = p.v;
@@ -290,8 +346,9 @@ impl<S: Scheme> Simulation<S> {
                     p.r += dr;
                 }
             });
-        if S::PARTICLE_SHIFTING {
-            // hooks after the step see ghosts at their owners' shifted positions
+        follow_density::<S>(&mut self.data, self.params.hfac);
+        if S::PARTICLE_SHIFTING || S::VAR_H {
+            // hooks after the step see ghosts at their owners' shifted positions and new h
             self.data.sync_ghosts();
         }
         self.data.globals.step += 1;
@@ -320,11 +377,15 @@ impl<S: Scheme> Simulation<S> {
             q.press = tait_pressure(intrinsic, prb, refd, gamma)
         });
         let mut states = std::mem::take(&mut self.force_states);
-        let pack = |p: &Particle<S::V>| ForceState::of(p, S::LIQ_DEM, S::DUMMY_WALLS);
+        let pack = |p: &Particle<S::V>| ForceState::of(p, S::LIQ_DEM, S::DUMMY_WALLS, S::VAR_H);
         self.data.pack(&mut states, pack);
         self.hold_near_lists(&states);
         if S::DUMMY_WALLS {
             self.extrapolate_walls();
+            self.data.pack(&mut states, pack);
+        }
+        if S::VAR_H {
+            self.grad_h_factors(&states);
             self.data.pack(&mut states, pack);
         }
         let mut forces = std::mem::take(&mut self.forces);
@@ -432,6 +493,38 @@ impl<S: Scheme> Simulation<S> {
         self.data.sync_ghosts();
     }
 
+    /// The grad-h factor Ω_a = 1 + h_a/(dρ_a) Σ_b m_b ∂W_ab(h_a)/∂h (b = a included) of `VAR_H`
+    /// ([`crate::sph::grad_h`]) of every local particle in the SPH sums from the packed `states`,
+    /// over the near lists (∂W/∂h vanishes beyond the support), into `omega`; then the ghosts
+    /// are refreshed, so the neighbours' Ω_b are those of their owners.
+    fn grad_h_factors(&mut self, states: &[ForceState<S::V>]) {
+        let mut out = std::mem::take(&mut self.omegas);
+        let locals = self.data.locals();
+        let near = self.near.lists();
+        self.data
+            .gather_in(near, states, &mut out, |i, a, neighbours| {
+                if !if_sph_or_sph_boundary(&locals[i]) {
+                    return 1.0;
+                }
+                let k = ScaledKernel::new::<S::Kernel, S::V>(a.h);
+                let ka = k.splat::<F64x2>();
+                let pad = a.weightless();
+                let mut sum = F64x2::splat(0.0);
+                neighbours.candidate_pairs(&pad, |[b0, b1], _, r2| {
+                    let m_b = F64x2::new(b0.mass, b1.mass);
+                    sum += omega_term::<S::Kernel, S::V, _>(&ka, r2.sqrt(), m_b);
+                });
+                omega::<S::Kernel, S::V>(&k, a.mass, a.dens, sum.sum())
+            });
+        self.data
+            .locals_mut()
+            .par_iter_mut()
+            .zip(out.par_iter())
+            .for_each(|(p, o)| p.omega = *o);
+        self.omegas = out;
+        self.data.sync_ghosts();
+    }
+
     /// Make the near lists hold every neighbour of the packed `states`: rebuilt from the Verlet
     /// lists unless they still hold (decided on all ranks together, so that every rank sums the
     /// same pairs in the same order).
@@ -476,22 +569,28 @@ impl<S: Scheme> Simulation<S> {
                 neighbours.candidate_pairs(&pad, |[b0, b1], dr, r2| {
                     let b = ForceState::lanes(b0, b1);
                     let r = r2.sqrt();
-                    let pr = pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r);
+                    let (pr, [f_a, f_b]) =
+                        pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r);
                     let anticlumping = if S::ANTICLUMPING {
                         Some(<S::Kernel as KernelShape>::k(r / pr.hbar) * inv_w_psep)
                     } else {
                         None
                     };
-                    fp += pressure_term(
-                        &pr,
-                        b.mass,
-                        a2.pressure,
-                        b.pressure,
-                        a2.dens,
-                        b.dens,
-                        S::LIQ_DEM,
-                        anticlumping,
-                    );
+                    fp += if S::VAR_H {
+                        let (own_a, own_b) = (a2.pressure, b.pressure);
+                        grad_h::pressure_term(&pr, f_a, f_b, b.mass, own_a, own_b, anticlumping)
+                    } else {
+                        pressure_term(
+                            &pr,
+                            b.mass,
+                            a2.pressure,
+                            b.pressure,
+                            a2.dens,
+                            b.dens,
+                            S::LIQ_DEM,
+                            anticlumping,
+                        )
+                    };
                     let (accel, v) = S::Viscosity::accel(&pr, a2.dens, b.dens, b.mass, &visc);
                     fv += accel;
                     // the neighbours among the candidates (the others add zero to the forces)
@@ -543,7 +642,7 @@ impl<S: Scheme> Simulation<S> {
     fn end_sums<const EQUAL_H: bool>(
         &self,
         states: &[EndState<S::V>],
-        sums: &mut Vec<(f64, ShiftSums<S::V>)>,
+        sums: &mut Vec<EndSum<S::V>>,
     ) {
         let locals = self.data.locals();
         let near = self.near.lists();
@@ -551,7 +650,7 @@ impl<S: Scheme> Simulation<S> {
         let corrections = &self.corrections;
         self.data.gather_in(near, states, sums, |i, a, neighbours| {
             if !evolves_density::<S>(&locals[i]) {
-                return (0.0, ShiftSums::default());
+                return EndSum::default();
             }
             let l = if S::CORRECTED_GRADIENT {
                 corrections[i]
@@ -559,35 +658,61 @@ impl<S: Scheme> Simulation<S> {
                 GradientCorrection::IDENTITY
             };
             // two neighbours per instruction: a's state in both lanes, b and b' side by side
-            let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x2>();
+            let k = ScaledKernel::new::<S::Kernel, S::V>(a.h);
+            let ka = k.splat::<F64x2>();
             let (a2, pad) = (EndState::lanes(a, a), a.weightless());
             let mut dddt = F64x2::splat(0.0);
+            // with VAR_H: the diffusion apart from the continuity sum, which Ω divides; Σ m ∂W/∂h
+            let (mut diffusion, mut omega_sum) = (F64x2::splat(0.0), F64x2::splat(0.0));
             let mut shift = ShiftSums::<Lanes<S::V>>::default();
             neighbours.candidate_pairs(&pad, |[b0, b1], dr, r2| {
                 let b = EndState::lanes(b0, b1);
-                let pr =
-                    pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r2.sqrt());
-                if S::CORRECTED_GRADIENT {
-                    let grad_w = l.apply(pr.grad_w);
-                    dddt += dddt_term(&Pair { grad_w, ..pr }, b.mass);
+                let r = r2.sqrt();
+                let (pr, [f_a, _]) =
+                    pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r);
+                let grad_w = continuity_gradient::<S, _>(&pr, f_a);
+                let grad_w = if S::CORRECTED_GRADIENT {
+                    l.apply(grad_w)
                 } else {
-                    dddt += dddt_term(&pr, b.mass);
-                }
+                    grad_w
+                };
+                dddt += dddt_term(&Pair { grad_w, ..pr }, b.mass);
                 if S::DELTA_SPH.is_some() {
-                    dddt += diffusion_term(&pr, a2.dens, b.dens, b.vol, delta_c);
+                    let d = diffusion_term(&pr, a2.dens, b.dens, b.vol, delta_c);
+                    if S::VAR_H {
+                        diffusion += d;
+                    } else {
+                        dddt += d;
+                    }
+                }
+                if S::VAR_H {
+                    omega_sum += omega_term::<S::Kernel, S::V, _>(&ka, r, b.mass);
                 }
                 if S::PARTICLE_SHIFTING {
                     shift.add(&pr, b.vol, a2.v - b.v, a2.dens - b.dens);
                 }
             });
-            (dddt.sum(), shift.sum())
+            if S::VAR_H {
+                let omega = omega::<S::Kernel, S::V>(&k, a.mass, a.dens, omega_sum.sum());
+                EndSum {
+                    dddt: dddt.sum() / omega + diffusion.sum(),
+                    omega,
+                    shift: shift.sum(),
+                }
+            } else {
+                EndSum {
+                    dddt: dddt.sum(),
+                    omega: 1.0,
+                    shift: shift.sum(),
+                }
+            }
         });
     }
 
     /// The correction matrices L_a of `CORRECTED_GRADIENT` ([`crate::sph::corrected_gradient`])
     /// of every local particle from the packed end-of-step `states`, over the near lists: the
     /// pairs and gradients of the continuity sum (the unequal-h form of [`pair`] gives the same
-    /// values as the equal-h one when all h are equal).
+    /// values as the equal-h one when all h are equal; with `VAR_H` the one-sided ∇W(h_a)).
     fn gradient_corrections(&mut self, states: &[EndState<S::V>]) {
         let mut out = std::mem::take(&mut self.corrections);
         let locals = self.data.locals();
@@ -602,9 +727,9 @@ impl<S: Scheme> Simulation<S> {
                 let mut m = CorrectionSums::<Lanes<S::V>>::default();
                 neighbours.candidate_pairs(&pad, |[b0, b1], dr, r2| {
                     let b = EndState::lanes(b0, b1);
-                    let pr =
+                    let (pr, [f_a, _]) =
                         pair::<S::Kernel, S::V, _, false>(&ka, a2.vhat, b.h, b.vhat, dr, r2.sqrt());
-                    m.add(pr.dr, pr.grad_w, b.vol);
+                    m.add(pr.dr, continuity_gradient::<S, _>(&pr, f_a), b.vol);
                 });
                 GradientCorrection::of(&m.sum())
             });

@@ -547,10 +547,11 @@ impl<V: Vector> NearLists<V> {
 }
 
 /// Whether near lists built over the points `then` still hold
-/// every neighbour of the points `now`: the same number of points, each with the same h, and
-/// none that moved further than NEAR_SKIN·`support`·h/2 (then no pair came closer by more than
-/// the near skin, which is at least NEAR_SKIN·support·(h_a + h_b)/2). Points at infinity in both
-/// (outside the sums) count as unmoved.
+/// every neighbour of the points `now`: the same number of points, none of which moved by δ
+/// with δ + `support`·max(0, h_now − h_then) ≥ NEAR_SKIN·`support`·h_then/2 (then no pair came
+/// closer, or into range by a growing h, by more than the near skin, which is at least
+/// NEAR_SKIN·support·(h_a + h_b)/2). With h unchanged that is δ < NEAR_SKIN·support·h/2. Points
+/// at infinity in both (outside the sums) count as unmoved.
 pub fn still_near<P, Q, V>(then: &[P], now: &[Q], support: f64) -> bool
 where
     P: Located<V> + Sync,
@@ -563,7 +564,13 @@ where
         && then.par_iter().zip(now).all(|(a, b)| {
             let (h, moved2) = (a.smoothing_length(), (a.position() - b.position()).norm2());
             let outside = !(a.position().is_finite() || b.position().is_finite());
-            h == b.smoothing_length() && (moved2 < (half_skin * h).powi(2) || outside)
+            let grown = b.smoothing_length() - h;
+            let budget = if grown > 0.0 {
+                half_skin * h - support * grown
+            } else {
+                half_skin * h
+            };
+            outside || (budget > 0.0 && moved2 < budget * budget)
         })
 }
 

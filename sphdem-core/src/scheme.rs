@@ -44,6 +44,15 @@ pub trait Scheme: Send + Sync + 'static {
     /// DELTA_SPH: δ of the δ-SPH density diffusion in the continuity equation (Molteni &
     /// Colagrossi 2009, [`crate::sph::density_diffusion`]; typically 0.1), `None`: none.
     const DELTA_SPH: Option<f64> = None;
+    /// VAR_H: each particle's smoothing length follows its density, h = HFAC (m/ρ)^{1/d}, set
+    /// after every half update of ρ, with the grad-h factor
+    /// Ω_a = 1 + h_a/(dρ_a) Σ_b m_b ∂W_ab(h_a)/∂h (b = a included) in the pressure force,
+    /// a_a = −Σ_b m_b [P_a/(Ω_a ρ_a²) ∇_a W_ab(h_a) + P_b/(Ω_b ρ_b²) ∇_a W_ab(h_b)], and the
+    /// continuity equation, dρ_a/dt = (1/Ω_a) Σ_b m_b v̂_ab·∇_a W_ab(h_a) (Springel & Hernquist
+    /// 2002; Price 2012, J. Comput. Phys. 231, 759; [`crate::sph::grad_h`]; original-behaviour.md
+    /// section 2.5, whose b term wrongly used Ω_a). Off: h stays as set up (constant h).
+    /// Not with `LIQ_DEM`, whose superficial density does not set a particle's volume.
+    const VAR_H: bool = false;
     /// REINIT_DENS_EVERY_N_STEPS: reinitialise the density at the start of every n-th step
     /// ([`crate::sph::reinit`]; `None`: never).
     const REINIT_DENS_EVERY_N_STEPS: Option<u64> = None;

@@ -127,9 +127,18 @@ fn near_lists_hold_until_a_point_moves_half_the_skin() {
     assert!(still_near(&then, &moved(17, 0.49), support));
     assert!(!still_near(&then, &moved(17, 0.51), support));
     assert!(!still_near(&then, &then[1..], support), "a point fewer");
+    // an h may grow while displacement + support·growth stays below half the skin, 0.05h here
     let mut wider = then.clone();
-    wider[3].h *= 1.01;
-    assert!(!still_near(&then, &wider, support), "a changed h");
+    wider[3].h *= 1.02;
+    assert!(still_near(&then, &wider, support), "h grown by 0.02h");
+    wider[3].h = then[3].h * 1.03;
+    assert!(!still_near(&then, &wider, support), "h grown by 0.03h");
+    let mut both = moved(17, 0.49);
+    both[17].h *= 1.01;
+    assert!(!still_near(&then, &both, support), "a move and a growth");
+    let mut narrower = then.clone();
+    narrower[3].h *= 0.9;
+    assert!(still_near(&then, &narrower, support), "a smaller h");
     // points outside the sums (at infinity) in both count as unmoved, in one only not
     let mut outside = then.clone();
     outside[5].r = DVec2::INFINITY;

@@ -68,13 +68,14 @@ pub trait Normalised<V: Vector>: KernelShape {
         Self::SIGMA * hinv.powi(V::NDIM as i32 + 2) * Self::dk_over_q(r * hinv)
     }
 
-    /// ∂W/∂h = -σ_d h^{-(d+1)} (d K(q) + q K'(q)), used by the grad-h (Ω) correction.
+    /// ∂W/∂h(r, h) = −σ_d h^{-(d+1)} (d K(q) + q K'(q)), used by the grad-h (Ω) correction
+    /// ([`ScaledKernel::dw_dh`]).
     #[inline(always)]
-    fn dw_dh(r: f64, h: f64) -> f64 {
-        let hinv = 1.0 / h;
-        let q = r * hinv;
-        let d = V::NDIM as f64;
-        -Self::SIGMA * hinv.powi(V::NDIM as i32 + 1) * (d * Self::k(q) + q * Self::dk(q))
+    fn dw_dh(r: f64, h: f64) -> f64
+    where
+        Self: Sized,
+    {
+        ScaledKernel::new::<Self, V>(h).dw_dh::<Self, V>(r)
     }
 }
 
@@ -107,6 +108,17 @@ impl<R: Real> ScaledKernel<R> {
     #[inline(always)]
     pub fn f<K: KernelShape>(&self, r: R) -> R {
         self.f_scale * K::dk_over_q(r * self.inv_h)
+    }
+
+    /// ∂W/∂h(r, h) = −σ_d h^{-(d+1)} (d K(q) + q K'(q)), q = r/h, in d = `V::NDIM` dimensions:
+    /// W = σ_d h^{-d} K(r/h) differentiated at fixed r, for every kernel from its K and K'
+    /// (σ_d h^{-(d+1)} is `f_scale`·h). Zero beyond the support, and −dσ_d h^{-(d+1)} K(0) at
+    /// r = 0, the self term of the grad-h Ω ([`crate::sph::grad_h`]).
+    #[inline(always)]
+    pub fn dw_dh<K: KernelShape, V: Vector>(&self, r: R) -> R {
+        let q = r * self.inv_h;
+        let d = R::splat(V::NDIM as f64);
+        -(self.f_scale * self.h) * (d * K::k(q) + q * K::dk(q))
     }
 }
 

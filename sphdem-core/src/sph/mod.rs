@@ -5,6 +5,7 @@ pub mod continuity;
 pub mod corrected_gradient;
 pub mod density_diffusion;
 pub mod eos;
+pub mod grad_h;
 pub mod pair_state;
 pub mod pressure;
 pub mod reinit;

@@ -42,16 +42,17 @@ pub struct ForceState<V: PairVector> {
     pub mass: V::R,
     /// Density ρ.
     pub dens: V::R,
-    /// The pressure's own factor, P/ρ² or P ([`own_factor`]).
+    /// The pressure's own factor, P/ρ² or P ([`own_factor`]); P/(Ωρ²) with `VAR_H`.
     pub pressure: V::R,
 }
 
 impl<V: Vector> ForceState<V> {
     /// The state of `p`, whose pressure P has just been set, for the pressure form
-    /// `density_ratio` ([`own_factor`]). With `dummy_walls` a wall particle's velocity is the
-    /// one its extrapolation left in `v` ([`crate::boundary::dummy`]).
+    /// `density_ratio` ([`own_factor`]); with `grad_h` (`VAR_H`, not with `density_ratio`) the
+    /// factor is P/(Ωρ²), Ω = `p.omega` ([`crate::sph::grad_h`]). With `dummy_walls` a wall
+    /// particle's velocity is the one its extrapolation left in `v` ([`crate::boundary::dummy`]).
     #[inline(always)]
-    pub fn of(p: &Particle<V>, density_ratio: bool, dummy_walls: bool) -> Self {
+    pub fn of(p: &Particle<V>, density_ratio: bool, dummy_walls: bool, grad_h: bool) -> Self {
         ForceState {
             r: sum_position(p),
             vhat: if dummy_walls && p.iam == Kind::SphBoundary {
@@ -62,7 +63,11 @@ impl<V: Vector> ForceState<V> {
             h: p.h,
             mass: p.mass,
             dens: p.dens,
-            pressure: own_factor(p.press, p.dens, density_ratio),
+            pressure: if grad_h {
+                own_factor(p.press, p.dens, false) / p.omega
+            } else {
+                own_factor(p.press, p.dens, density_ratio)
+            },
         }
     }
 
