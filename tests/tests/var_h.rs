@@ -216,6 +216,32 @@ fn restarted_run_is_bit_identical() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// VAR_H with LIQ_DEM.
+struct VarHLiqDem;
+impl Scheme for VarHLiqDem {
+    type V = DVec2;
+    type Kernel = Wendland;
+    type Viscosity = Morris;
+    const ANTICLUMPING: bool = false;
+    const VAR_H: bool = true;
+    const LIQ_DEM: bool = true;
+}
+
+/// A scheme with both VAR_H and LIQ_DEM is refused with one line that names both.
+#[test]
+fn var_h_with_liq_dem_is_refused() {
+    let (ps, params) = case();
+    let halo = SerialHalo::new(params.boundaries::<DVec2>());
+    let err = Simulation::<VarHLiqDem>::new(ps, params, Globals::default(), Box::new(halo))
+        .err()
+        .expect("VAR_H with LIQ_DEM must be refused")
+        .to_string();
+    assert!(
+        err.contains("VAR_H") && err.contains("LIQ_DEM") && !err.contains('\n'),
+        "{err}"
+    );
+}
+
 /// The neighbours of every particle of a lattice whose h then grows by 30 % without a particle
 /// moving (more than the Verlet skin, 0.2·support·h, covers): with variable h the refresh
 /// rebuilds and finds every particle within support·max(h_a, h_b), counted by brute force; with

@@ -62,6 +62,7 @@ impl Scheme for TaylorGreen {
     type Viscosity = sphdem_core::sph::viscosity::Cleary;
     const ANTICLUMPING: bool = cfg!(not(feature = "NO_ANTICLUMPING"));
     const PARTICLE_SHIFTING: bool = cfg!(feature = "PARTICLE_SHIFTING");
+    const VAR_H: bool = cfg!(feature = "VAR_H");
     const TIME_OVERIDE: Option<f64> = if TIME_OVERIDE { Some(START_TIME) } else { None };
     const NSTEP_OVERIDE: Option<u64> = if NSTEP_OVERIDE {
         Some(START_NSTEP)
