@@ -72,7 +72,7 @@ fn simulation<S: Scheme<V = DVec2>>(ps: Vec<Particle<DVec2>>, params: Params) ->
     Simulation::<S>::new(ps, params, Globals::default(), Box::new(halo)).unwrap()
 }
 
-/// 100 steps of the perturbed box (t ≈ 0.2, two sound crossings of a wavelength of the y mode).
+/// 100 steps of the perturbed box (t = 0.17, three sound crossings of the y mode's wavelength).
 ///
 /// (a) every particle ends with h ρ^{1/2} = HFAC m^{1/2} to 1e-15 relative (measured: 2.2e-16,
 /// one ulp: h is set from ρ after every half update of ρ), while h itself spans 4.7 % (bound:
@@ -83,8 +83,8 @@ fn simulation<S: Scheme<V = DVec2>>(ps: Vec<Particle<DVec2>>, params: Params) ->
 /// own Ω with its own kernel: the original's b term P_b/(Ω_a ρ_b²) leaves each pair's force
 /// unbalanced by m_a m_b (1/Ω_a − 1/Ω_b)[P_a/ρ_a² ∇W(h_a) + P_b/ρ_b² ∇W(h_b)]. By hand: Ω spans
 /// 0.85–1.08 over this box, so a pair with Ω_a = 0.95 and Ω_b = 1.05 has 1/Ω_a − 1/Ω_b = 0.10,
-/// a tenth of its pressure force unbalanced, some 1e14 times the measured drift; the unit test
-/// `pair_forces_balance` of `sph::grad_h` shows both forms on one pair.
+/// a tenth of its pressure force unbalanced, with nothing to cancel it in a box without
+/// symmetry; the unit test `pair_forces_balance` of `sph::grad_h` shows both forms on one pair.
 #[test]
 fn h_follows_the_density_and_momentum_is_conserved() {
     let (ps, params) = case();
