@@ -277,17 +277,10 @@ pub trait Fields<V: Vector>: Copy + Default + Send + Sync + 'static {
     fn from_columns(columns: &[Column], n: usize) -> Result<Vec<Self>, String>;
 }
 
-/// A field that files written before it existed lack: `name: Role (optional)` in
-/// [`declare_fields!`] reads such a file with the field's default.
-#[allow(non_camel_case_types)]
-pub enum Presence {
-    /// Missing from older files: read as the field's default.
-    optional,
-}
-
 /// Declare the fields of a particle type once: implements [`Fields`] for it. Each field is
-/// `name: Role`, or `name: Role (optional)` for a field that older files may lack (read as its
-/// default); `density_drop_if` says which particles take DENS_DROP.
+/// `name: Role`, or `name: Role (optional)` for a field added after files were written: a file
+/// without its column still reads, the field taking its `Default` value. `density_drop_if` says
+/// which particles take DENS_DROP.
 ///
 /// ```
 /// use glam::DVec2;
@@ -383,15 +376,13 @@ macro_rules! declare_fields {
                 let mut ps = vec![Self::default(); n];
                 $(
                     let name = stringify!($field);
-                    // a field marked `(optional)` keeps its default where the array is missing
-                    let optional = false $(|| matches!(
-                        $crate::fields::Presence::$optional, $crate::fields::Presence::optional))?;
+                    let optional = false $(|| $crate::__optional_field!($optional))?;
                     match columns.iter().find(|c| c.name == name) {
                         None if optional => {}
                         None => return Err(format!("array {name} is missing")),
                         Some(column) => {
-                            let want = $crate::fields::components::<$v, _>(
-                                &ps.first().copied().unwrap_or_default().$field);
+                            let want = $crate::fields::components::<$v, _>(&ps.first()
+                                .copied().unwrap_or_default().$field);
                             if column.components != want || column.values.len() != n * want {
                                 return Err(format!(
                                     "array {name} does not have {n} tuples of {want} values"));
@@ -407,6 +398,15 @@ macro_rules! declare_fields {
                 Ok(ps)
             }
         }
+    };
+}
+
+/// The marker `(optional)` of a field in [`declare_fields!`]: `true`, and no other word.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __optional_field {
+    (optional) => {
+        true
     };
 }
 

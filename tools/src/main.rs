@@ -555,7 +555,13 @@ fn bench(nx: &[usize], hfac: f64, dir: &Path) -> Result<(), DriverError> {
             bytes.map_or("-".into(), |b| format!("{b:.0}"))
         );
         // a run with nothing to compare its memory with leaves that cell empty
-        let cell = |x: &f64| if x.is_nan() { String::new() } else { format!("{x:.6e}") };
+        let cell = |x: &f64| {
+            if x.is_nan() {
+                String::new()
+            } else {
+                format!("{x:.6e}")
+            }
+        };
         csv.write_record(row.iter().map(cell))
             .map_err(|e| io_err(&csv_path, e))?;
         errs.push(worst);
