@@ -172,6 +172,14 @@ pub struct RowRanges {
     len: usize,
 }
 
+impl RowRanges {
+    /// The ranges [start, end) into [`CellGrid::entries`], in cell order.
+    #[inline(always)]
+    pub fn ranges(&self) -> &[(u32, u32)] {
+        &self.ranges[..self.len]
+    }
+}
+
 /// One neighbour b of a particle a: the particle, r_ab = r_a − r_b and |r_ab|.
 #[derive(Copy, Clone, Debug)]
 pub struct Neighbour<'a, P, V: Vector> {

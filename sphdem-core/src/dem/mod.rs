@@ -9,6 +9,8 @@
 //!   and its collision time and coefficient of restitution;
 //! - [`wall`]: the wall primitives a project declares (planes, cylinders) and their overlap with a
 //!   sphere;
+//! - [`particle_walls`]: the wall surface reconstructed from wall particles (the fluid's
+//!   boundary particles, or a project's own) and a grain's contact with it;
 //! - [`particle`]: the grain, its fields declared once; [`params`] and [`scheme`]: its run-time
 //!   constants and compile-time switches; [`placement`]: the seed's helpers that fill regions
 //!   with grains; [`simulation`]: the DEM stage (contacts, velocity Verlet with rotation,
@@ -21,6 +23,7 @@
 pub mod contact;
 pub mod params;
 pub mod particle;
+pub mod particle_walls;
 pub mod placement;
 pub mod restitution;
 pub mod scheme;

@@ -19,6 +19,13 @@ pub const NO_CONTACT: u64 = u64::MAX;
 /// The tag of wall `w` in a contact history.
 pub const WALL_TAG: u64 = u64::MAX - 1024;
 
+/// The most walls a scene declares (their tags stay below [`PARTICLE_WALL_TAG`]).
+pub const MAX_WALLS: usize = 1022;
+
+/// The tag of a grain's one contact with the surface of the wall particles
+/// ([`crate::dem::particle_walls`]) in its contact history.
+pub const PARTICLE_WALL_TAG: u64 = u64::MAX - 1;
+
 /// One DEM grain. Forces and torques are stored as accelerations (per unit mass and per unit
 /// moment of inertia), as the seed stores every force. The motion and fixed properties come
 /// first (`repr(C)`), so that filling a run's working arrays from the grains (after each

@@ -3,8 +3,8 @@
 //! rotation (Allen & Tildesley, the scheme of LIGGGHTS):
 //!
 //! 1. v ← v + (Δt/2) a, ω ← ω + (Δt/2) α; r ← r + Δt v (half kick, drift);
-//! 2. refresh the neighbour structure and ghosts; contact forces and torques at the new
-//!    positions, with the velocities predicted to the full step, v + (Δt/2) a_old (the
+//! 2. refresh the neighbour structure and ghosts; contact forces and torques (of the other
+//!    grains, the declared walls and the wall particles' surface) at the new positions, with the velocities predicted to the full step, v + (Δt/2) a_old (the
 //!    half-step velocity alone makes the dashpot first-order accurate: at e = 0.1 and
 //!    Δt = t_c/50 it gives e = 0.087); gravity; the [`DemHooks::after_forces`] hook;
 //! 3. v ← v + (Δt/2) a, ω ← ω + (Δt/2) α (second half kick).
@@ -17,7 +17,10 @@
 
 use super::contact::{reduced, Contact, NormalLaw};
 use super::params::{DemParams, LawConstants};
-use super::particle::{Body, DemMotion, DemParticle, MAX_CONTACTS, NO_CONTACT, WALL_TAG};
+use super::particle::{
+    Body, DemMotion, DemParticle, MAX_CONTACTS, MAX_WALLS, NO_CONTACT, PARTICLE_WALL_TAG, WALL_TAG,
+};
+use super::particle_walls::{ParticleWalls, WallParticle};
 use super::scheme::DemScheme;
 use super::wall::Wall;
 use crate::data::ParticleData;
@@ -284,6 +287,9 @@ pub struct DemSimulation<S: DemScheme> {
     pub dem: DemParams<S::Law>,
     /// The walls the project declares.
     pub walls: Vec<Wall>,
+    /// The surface of the wall particles the grains collide with, if any are given
+    /// ([`DemSimulation::set_wall_particles`]; in a coupled scene the fluid's).
+    particle_walls: Option<ParticleWalls>,
     work: Working,
     _scheme: PhantomData<S>,
 }
@@ -308,6 +314,13 @@ impl<S: DemScheme> DemSimulation<S> {
                 params.ghost[face]
             )));
         }
+        if walls.len() > MAX_WALLS {
+            return Err(SimError::Config(format!(
+                "{} walls are declared, more than the {MAX_WALLS} a contact history tells apart; \
+                 make walls of particles instead (DemSimulation::set_wall_particles)",
+                walls.len()
+            )));
+        }
         if let Some(g) = grains.iter().find(|g| g.tag >= WALL_TAG) {
             return Err(SimError::Config(format!(
                 "grain tag {} is reserved for walls in the contact history (tags from {WALL_TAG} \
@@ -323,26 +336,101 @@ impl<S: DemScheme> DemSimulation<S> {
             params,
             dem,
             walls,
+            particle_walls: None,
             work: Working::default(),
             _scheme: PhantomData,
         };
         sim.check_time_step()?;
         sim.data.rebuild()?;
-        // a run continued from a later restart holds contacts and its accelerations: only the
-        // initial state is checked, and given the accelerations a(0) of its positions and
-        // velocities, which the first half kick needs
-        if sim.data.globals.step == 0 {
-            let overlap = sim.first_overlap();
-            sim.data.halo().agree(overlap)?;
-            let dt = sim.dem.dt;
-            sim.check_out();
-            sim.predict(0, 0.5 * dt);
-            sim.contact_forces(dt, false)?;
-            sim.data.sync_ghost_states(&mut sim.work.motion);
-            sim.check_in();
-        }
+        sim.start()?;
         sim.data.globals.dt = sim.dem.dt;
         Ok(sim)
+    }
+
+    /// A run continued from a later restart holds contacts and its accelerations: only the
+    /// initial state (step 0) is checked, and given the accelerations a(0) of its positions and
+    /// velocities, which the first half kick needs.
+    fn start(&mut self) -> Result<(), SimError> {
+        if self.data.globals.step == 0 {
+            let overlap = self.first_overlap();
+            self.data.halo().agree(overlap)?;
+            let dt = self.dem.dt;
+            self.check_out();
+            self.predict(0, 0.5 * dt);
+            self.contact_forces(dt, false)?;
+            self.data.sync_ghost_states(&mut self.work.motion);
+            self.check_in();
+        }
+        Ok(())
+    }
+
+    /// Let the grains collide with the wall particles `walls` (every one of the scene, the same
+    /// on every rank), laid out at the lattice spacing `spacing`, through the surface
+    /// reconstructed from them ([`crate::dem::particle_walls`]): with
+    /// [`DemScheme::WALL_PARTICLE_CONTACTS`] (the default), in place of any given before. The
+    /// walls stay where they are; their velocity moves their surface (a belt). Across a periodic
+    /// face the grains see the walls' images. Call it after [`DemSimulation::new`], and again
+    /// after a restart (the walls are not in the grains' restart). Refused: a spacing that is not
+    /// a positive number, and at step 0 a grain that the surface cuts through.
+    pub fn set_wall_particles(
+        &mut self,
+        walls: &[WallParticle],
+        spacing: f64,
+    ) -> Result<(), SimError> {
+        // the kernel's reach H_max and the normals' stencil 2s beyond it
+        let pad = self.particle_wall_reach() + 4.0 * spacing;
+        let mut all = walls.to_vec();
+        for d in (0..3).filter(|&d| self.params.periodic[d]) {
+            let (lo, hi) = (self.params.rmin[d], self.params.rmax[d]);
+            let shift = DVec3::AXES[d] * (hi - lo);
+            let images: Vec<WallParticle> = all
+                .iter()
+                .flat_map(|w| {
+                    let up = (w.r[d] < lo + pad).then_some(WallParticle {
+                        r: w.r + shift,
+                        ..*w
+                    });
+                    let down = (w.r[d] > hi - pad).then_some(WallParticle {
+                        r: w.r - shift,
+                        ..*w
+                    });
+                    up.into_iter().chain(down)
+                })
+                .collect();
+            all.extend(images);
+        }
+        self.load_wall_particles(&all, spacing)?;
+        self.start()
+    }
+
+    /// The surface of the wall particles `walls` (with their periodic images: every one within
+    /// reach of this rank's sub-domain), for the grains of this scene.
+    pub(crate) fn load_wall_particles(
+        &mut self,
+        walls: &[WallParticle],
+        spacing: f64,
+    ) -> Result<(), SimError> {
+        let reach = self.particle_wall_reach();
+        let (lower, upper) = self.data.halo().sub_domain();
+        self.particle_walls = Some(ParticleWalls::new(walls, spacing, reach, lower, upper)?);
+        Ok(())
+    }
+
+    /// ρ(R_max), the law's reach over a wall for the largest grain over all ranks, and 5 % more:
+    /// the particle-wall contacts' kernels reach at most 2s beyond it.
+    pub(crate) fn particle_wall_reach(&self) -> f64 {
+        let r_max = self
+            .data
+            .locals()
+            .iter()
+            .fold(0.0f64, |r, g| r.max(g.radius));
+        let r_max = -self.data.halo().min_all(-r_max);
+        1.05 * self.dem.law.wall_reach(r_max)
+    }
+
+    /// The surface of the wall particles, if the grains have one.
+    pub fn particle_walls(&self) -> Option<&ParticleWalls> {
+        self.particle_walls.as_ref()
     }
 
     /// The global variables.
@@ -402,6 +490,18 @@ impl<S: DemScheme> DemSimulation<S> {
                         a.tag
                     )));
                 }
+            }
+            if let Some((_, delta, _)) = self
+                .particle_walls()
+                .filter(|_| S::WALL_PARTICLE_CONTACTS)
+                .and_then(|w| w.touch(a.r, a.radius, self.dem.law.wall_reach(a.radius)))
+                .filter(|&(_, delta, _)| delta > 0.0)
+            {
+                return Err(SimError::Config(format!(
+                    "the wall particles' surface cuts through grain tag {} at the start (overlap \
+                     {delta:.3e} m); move the walls or the grains",
+                    a.tag
+                )));
             }
             if S::NO_DEM_CONTACTS {
                 continue;
@@ -665,6 +765,10 @@ impl<S: DemScheme> DemSimulation<S> {
         let half = 0.5 * dt;
         let w = &mut self.work;
         let (walls, gravity, data) = (&self.walls, p.gravity, &self.data);
+        let particle_walls = self
+            .particle_walls
+            .as_ref()
+            .filter(|_| S::WALL_PARTICLE_CONTACTS);
         let (predicted, bodies, fluid) = (&w.predicted, &w.bodies, &w.fluid);
         let n = w.contacts.len();
         let (overflow, sound) = w.motion[..n]
@@ -692,6 +796,14 @@ impl<S: DemScheme> DemSimulation<S> {
                     let c = Contact::with_wall(n, delta, a.radius, a.v, a.omega, wall.velocity());
                     // a wall is a body of infinite mass and radius: m* = m, R* = R
                     let tag = WALL_TAG + k as u64;
+                    sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
+                }
+                // the surface of the wall particles, a wall as the ones above
+                if let Some((n, delta, v_wall)) =
+                    particle_walls.and_then(|w| w.touch(a.r, a.radius, p.law.wall_reach(a.radius)))
+                {
+                    let c = Contact::with_wall(n, delta, a.radius, a.v, a.omega, v_wall);
+                    let tag = PARTICLE_WALL_TAG;
                     sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
                 }
                 let overflow = sum.finish::<S>(motion, &bodies[i], gravity).then_some(i);

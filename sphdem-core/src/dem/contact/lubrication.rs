@@ -78,6 +78,12 @@ impl NormalLaw for Lubrication {
         radius_a + radius_b + reduced(radius_a, radius_b)
     }
 
+    /// 2R: the film acts across gaps up to R* = R.
+    #[inline]
+    fn wall_reach(&self, radius: f64) -> f64 {
+        2.0 * radius
+    }
+
     /// 2/7 k.
     #[inline]
     fn tangential_stiffness(&self, _overlap: f64, _r_eff: f64) -> f64 {

@@ -120,6 +120,13 @@ pub trait NormalLaw: Copy + Send + Sync + 'static {
     /// The centre distance below which the law acts on spheres of radii R_a and R_b: R_a + R_b
     /// for contact laws, more for laws that act across a gap.
     fn reach(&self, radius_a: f64, radius_b: f64) -> f64;
+    /// The height of a sphere's centre over a wall surface below which the law acts on a sphere
+    /// of `radius`: the radius for contact laws, more for laws that act across a gap (R* = R
+    /// against a wall).
+    #[inline]
+    fn wall_reach(&self, radius: f64) -> f64 {
+        radius
+    }
     /// The stiffness k_t of the tangential (Cundall–Strack) spring, F_t = −k_t s, at overlap δ
     /// and reduced radius R* (see [`Coulomb::force`]).
     fn tangential_stiffness(&self, overlap: f64, r_eff: f64) -> f64;
