@@ -29,15 +29,9 @@ fn new_sim() -> DemSimulation<Settling> {
     for g in &mut gs {
         g.v = DVec3::new(u() - 0.5, u() - 0.5, 0.0) * 0.04;
     }
-    DemSimulation::new(
-        gs,
-        p,
-        dem_params(),
-        walls(),
-        Globals::default(),
-        Box::new(halo),
-    )
-    .unwrap()
+    walls()
+        .simulation(gs, p, dem_params(), Globals::default(), Box::new(halo))
+        .unwrap()
 }
 
 /// Take `n` steps; returns the most grains in contact at once.

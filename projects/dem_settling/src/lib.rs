@@ -6,20 +6,24 @@
 //! k = 458 N/m and e = 0.5 (t_c ≈ 1.2e-4 s), Coulomb friction μ = 0.5 on a Cundall–Strack
 //! spring, Δt = 5e-6 s. The speed case of the DEM, run beside LIGGGHTS (`liggghts/in.settle`):
 //! no grain may be lost, duplicated or fall through the floor, and a settled bed has a packing
-//! fraction between random loose and random close packing (0.55–0.64).
+//! fraction between random loose and random close packing (0.55–0.64). With `PARTICLE_FLOOR` the
+//! floor is made of wall particles.
 
 #[path = "customConstants.rs"]
 pub mod custom_constants;
 
 use custom_constants::*;
 use glam::DVec3;
+use sphdem_core::boundary::plane_walls;
 use sphdem_core::dem::contact::{Coulomb, RollingResistance};
 use sphdem_core::dem::params::DemParams;
 use sphdem_core::dem::particle::DemParticle;
+use sphdem_core::dem::particle_walls::WallParticle;
 use sphdem_core::dem::restitution::gamma_for_restitution;
 use sphdem_core::dem::scheme::DemScheme;
 use sphdem_core::dem::wall::Wall;
 use sphdem_core::params::Params;
+use sphdem_mpi::driver::DemWalls;
 
 #[cfg(all(feature = "LINEAR", feature = "HERTZ"))]
 compile_error!("choose one contact law: LINEAR or HERTZ, not both");
@@ -40,6 +44,7 @@ impl DemScheme for Settling {
     const FIXED_DEM: bool = cfg!(feature = "FIXED_DEM");
     const NO_DEM_CONTACTS: bool = cfg!(feature = "NO_DEM_CONTACTS");
     const DEM_BLOCK: bool = cfg!(feature = "DEM_BLOCK");
+    const WALL_PARTICLE_CONTACTS: bool = !cfg!(feature = "LIQ_DEM_CUSTOM_WALL_CONTACTS");
 }
 
 /// The run-time choices of `setup`.
@@ -97,9 +102,28 @@ pub fn grains(case: &Case) -> Vec<DemParticle> {
     out
 }
 
-/// The floor.
-pub fn walls() -> Vec<Wall> {
-    vec![Wall::plane(DVec3::ZERO, DVec3::Z)]
+/// The floor z = 0: the plane, or with `PARTICLE_FLOOR` three layers of wall particles at the
+/// lattice's spacing L/COLUMNS below it (the grains collide with the surface reconstructed from
+/// them, `sphdem_core::dem::particle_walls`; a narrower box keeps the part within it).
+pub fn walls() -> DemWalls {
+    if !cfg!(feature = "PARTICLE_FLOOR") {
+        return vec![Wall::plane(DVec3::ZERO, DVec3::Z)].into();
+    }
+    let spacing = L / COLUMNS as f64;
+    let floor = plane_walls(
+        DVec3::ZERO,
+        DVec3::X * L,
+        DVec3::Y * L,
+        DVec3::Z,
+        spacing,
+        3,
+    )
+    .expect("L is COLUMNS spacings");
+    DemWalls {
+        walls: vec![],
+        particles: WallParticle::at_rest(&floor, 1 << 40),
+        spacing,
+    }
 }
 
 /// The box (narrower with fewer columns, so the lattice stays periodic) and output schedule.

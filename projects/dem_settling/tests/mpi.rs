@@ -1,10 +1,11 @@
-//! The settling bed under `mpirun` (build with `--features mpi`): the same run on 1, 2 and 4
-//! ranks bit-identical, and a restart written by 4 ranks continued on 2 bit-identical to the
+//! The settling bed under `mpirun` (build with `--features mpi`; with `PARTICLE_FLOOR` too, the
+//! floor of wall particles): the same run on 1, 2 and 4 ranks bit-identical, and a restart written by 4 ranks continued on 2 bit-identical to the
 //! serial run. Split along z, the grains migrate between ranks as they fall; split along x,
 //! contacts straddle the rank boundaries through the ghosts; every contact sum adds its terms in the canonical neighbour
 //! order, so the bound is exact equality.
 #![cfg(feature = "mpi")]
 
+use dem_settling::custom_constants::DEM_RADIUS;
 use glam::DVec3;
 use sphdem_core::dem::particle::DemParticle;
 use sphdem_io::restart::read_restart_all;
@@ -86,6 +87,10 @@ fn one_two_and_four_ranks_and_a_restart_across_them_are_bit_identical() {
         top(&serial)
     );
     assert_eq!(serial.len(), 1280);
+    // none has gone through the floor z = 0 (the plane, or with PARTICLE_FLOOR the surface of
+    // its wall particles)
+    let lowest = serial.iter().map(|p| p.r.z).fold(f64::INFINITY, f64::min);
+    assert!(lowest > 0.9 * DEM_RADIUS, "lowest grain at z = {lowest}");
     assert!(
         serial.iter().any(|p| p.contacts > 0.0),
         "the bed has landed"

@@ -142,9 +142,10 @@ pub struct ParticleWalls {
 impl ParticleWalls {
     /// The surface of the wall particles `walls` of lattice spacing `spacing`, for grains whose
     /// law reaches at most `reach` = ρ_max above a wall, in the box [`lower`, `upper`] (this
-    /// rank's sub-domain): the surface points within H_max = ρ_max + 2s of it are kept. `walls`
-    /// must hold every wall particle within H_max + 2s of the box (the normals need the
-    /// neighbours of each point kept). Refused: a spacing that is not a positive number.
+    /// rank's sub-domain): the surface points within H_max + s of it are kept, H_max = ρ_max + 2s
+    /// (s more for grains that have moved out of the box since the last rebuild). `walls` must
+    /// hold every wall particle within H_max + 3s of the box (the normals need the neighbours of
+    /// each point kept). Refused: a spacing that is not a positive number.
     pub fn new(
         walls: &[WallParticle],
         spacing: f64,
@@ -159,27 +160,27 @@ impl ParticleWalls {
             )));
         }
         let h_max = reach + 2.0 * spacing;
-        let stencil = 2.0 * spacing;
+        let (stencil, pad) = (2.0 * spacing, h_max + spacing);
         let keep = |r: DVec3, pad: f64| {
             (r.cmpge(lower - DVec3::splat(pad)) & r.cmple(upper + DVec3::splat(pad))).all()
         };
         let mut near: Vec<WallParticle> = walls
             .iter()
             .copied()
-            .filter(|w| keep(w.r, h_max + stencil))
+            .filter(|w| keep(w.r, pad + stencil))
             .collect();
         near.sort_unstable_by_key(order);
         let mut normals = CellGrid::default();
         normals.reshape(
-            lower - DVec3::splat(h_max + stencil),
-            upper + DVec3::splat(h_max + stencil),
+            lower - DVec3::splat(pad + stencil),
+            upper + DVec3::splat(pad + stencil),
             stencil,
         );
         normals.fill(near.len(), |i| (near[i].r, 0.0));
         let entries = normals.entries();
         let points: Vec<SurfacePoint> = near
             .par_iter()
-            .filter(|w| keep(w.r, h_max))
+            .filter(|w| keep(w.r, pad))
             .filter_map(|w| {
                 let (mut c, mut m) = (DVec3::ZERO, 0.0);
                 for &(a, b) in normals.rows(w.r).ranges() {
@@ -202,11 +203,7 @@ impl ParticleWalls {
             })
             .collect();
         let mut grid = CellGrid::default();
-        grid.reshape(
-            lower - DVec3::splat(h_max),
-            upper + DVec3::splat(h_max),
-            h_max,
-        );
+        grid.reshape(lower - DVec3::splat(pad), upper + DVec3::splat(pad), h_max);
         grid.fill(points.len(), |i| (points[i].r, 0.0));
         let surface = grid
             .entries()

@@ -350,7 +350,7 @@ impl<S: DemScheme> DemSimulation<S> {
     /// A run continued from a later restart holds contacts and its accelerations: only the
     /// initial state (step 0) is checked, and given the accelerations a(0) of its positions and
     /// velocities, which the first half kick needs.
-    fn start(&mut self) -> Result<(), SimError> {
+    pub(crate) fn start(&mut self) -> Result<(), SimError> {
         if self.data.globals.step == 0 {
             let overlap = self.first_overlap();
             self.data.halo().agree(overlap)?;
@@ -368,8 +368,9 @@ impl<S: DemScheme> DemSimulation<S> {
     /// on every rank), laid out at the lattice spacing `spacing`, through the surface
     /// reconstructed from them ([`crate::dem::particle_walls`]): with
     /// [`DemScheme::WALL_PARTICLE_CONTACTS`] (the default), in place of any given before. The
-    /// walls stay where they are; their velocity moves their surface (a belt). Across a periodic
-    /// face the grains see the walls' images. Call it after [`DemSimulation::new`], and again
+    /// walls stay where they are; their velocity moves their surface (a belt). Along a periodic
+    /// axis the walls within the box are kept (a lattice whose spacing divides the box's length
+    /// continues across the face) and the grains see their images. Call it after [`DemSimulation::new`], and again
     /// after a restart (the walls are not in the grains' restart). Refused: a spacing that is not
     /// a positive number, and at step 0 a grain that the surface cuts through.
     pub fn set_wall_particles(
@@ -377,11 +378,17 @@ impl<S: DemScheme> DemSimulation<S> {
         walls: &[WallParticle],
         spacing: f64,
     ) -> Result<(), SimError> {
-        // the kernel's reach H_max and the normals' stencil 2s beyond it
-        let pad = self.particle_wall_reach() + 4.0 * spacing;
-        let mut all = walls.to_vec();
-        for d in (0..3).filter(|&d| self.params.periodic[d]) {
-            let (lo, hi) = (self.params.rmin[d], self.params.rmax[d]);
+        // the walls `ParticleWalls::new` needs: within H_max + 3s of the box
+        let pad = self.particle_wall_reach() + 5.0 * spacing;
+        let periodic = |d: usize| self.params.periodic[d];
+        let (rmin, rmax) = (self.params.rmin, self.params.rmax);
+        let mut all: Vec<WallParticle> = walls
+            .iter()
+            .filter(|w| (0..3).all(|d| !periodic(d) || (w.r[d] >= rmin[d] && w.r[d] < rmax[d])))
+            .copied()
+            .collect();
+        for d in (0..3).filter(|&d| periodic(d)) {
+            let (lo, hi) = (rmin[d], rmax[d]);
             let shift = DVec3::AXES[d] * (hi - lo);
             let images: Vec<WallParticle> = all
                 .iter()
@@ -404,7 +411,7 @@ impl<S: DemScheme> DemSimulation<S> {
     }
 
     /// The surface of the wall particles `walls` (with their periodic images: every one within
-    /// reach of this rank's sub-domain), for the grains of this scene.
+    /// reach of this rank's sub-domain), for the grains of this scene (collective).
     pub(crate) fn load_wall_particles(
         &mut self,
         walls: &[WallParticle],

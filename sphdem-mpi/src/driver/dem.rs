@@ -9,12 +9,13 @@ use crate::decomposition::owner;
 use glam::DVec3;
 use sphdem_core::dem::params::DemParams;
 use sphdem_core::dem::particle::DemParticle;
+use sphdem_core::dem::particle_walls::WallParticle;
 use sphdem_core::dem::scheme::DemScheme;
 use sphdem_core::dem::simulation::{DemHooks, DemSimulation};
 use sphdem_core::dem::wall::Wall;
 use sphdem_core::error::SimError;
 use sphdem_core::globals::Globals;
-use sphdem_core::halo::SerialHalo;
+use sphdem_core::halo::{Halo, SerialHalo};
 use sphdem_core::params::Params;
 use sphdem_io::restart::{add_restart_pieces, read_restart, write_restart, Restart};
 use sphdem_io::{naming, output, pvd, vtk};
@@ -31,18 +32,60 @@ fn dem_params_of<S: DemScheme>(
     })
 }
 
+/// The walls of a DEM scene: the planes and cylinders it declares, and walls of particles
+/// (every one, the same on every rank) with their lattice spacing, which the grains collide with
+/// through the surface reconstructed from them ([`DemSimulation::set_wall_particles`]). Neither
+/// travels in a restart: `setup` and `run` give the same.
+#[derive(Clone, Debug, Default)]
+pub struct DemWalls {
+    /// The declared walls.
+    pub walls: Vec<Wall>,
+    /// The wall particles (none: no wall of particles).
+    pub particles: Vec<WallParticle>,
+    /// Their lattice spacing.
+    pub spacing: f64,
+}
+
+impl From<Vec<Wall>> for DemWalls {
+    /// Declared walls only.
+    fn from(walls: Vec<Wall>) -> Self {
+        DemWalls {
+            walls,
+            ..Default::default()
+        }
+    }
+}
+
+impl DemWalls {
+    /// The DEM simulation of `grains` with these walls ([`DemSimulation::new`], then
+    /// [`DemSimulation::set_wall_particles`] if there are wall particles; collective).
+    pub fn simulation<S: DemScheme>(
+        self,
+        grains: Vec<DemParticle>,
+        params: Params,
+        dem: DemParams<S::Law>,
+        globals: Globals,
+        halo: Box<dyn Halo<DVec3, DemParticle>>,
+    ) -> Result<DemSimulation<S>, SimError> {
+        let mut sim = DemSimulation::new(grains, params, dem, self.walls, globals, halo)?;
+        if !self.particles.is_empty() {
+            sim.set_wall_particles(&self.particles, self.spacing)?;
+        }
+        Ok(sim)
+    }
+}
+
 /// A DEM simulation of scheme `S` from the restart `restart`, with the project's walls.
 pub fn dem_simulation<S: DemScheme>(
     restart: Restart<DVec3, DemParticle>,
-    walls: Vec<Wall>,
+    walls: impl Into<DemWalls>,
 ) -> Result<DemSimulation<S>, DriverError> {
     let dem = dem_params_of::<S>(&restart)?;
     let halo = SerialHalo::new(restart.params.boundaries::<DVec3>());
-    Ok(DemSimulation::new(
+    Ok(walls.into().simulation(
         restart.particles,
         restart.params,
         dem,
-        walls,
         restart.globals,
         Box::new(halo),
     )?)
@@ -66,7 +109,7 @@ pub fn write_dem_initial<S: DemScheme>(
     grains: Vec<DemParticle>,
     params: Params,
     dem: DemParams<S::Law>,
-    walls: Vec<Wall>,
+    walls: impl Into<DemWalls>,
 ) -> Result<DemSimulation<S>, DriverError> {
     super::refuse_multiple_ranks(
         "setup writes the initial files on one process",
@@ -81,14 +124,10 @@ pub fn write_dem_initial<S: DemScheme>(
         )));
     }
     let halo = SerialHalo::new(params.boundaries::<DVec3>());
-    let sim = DemSimulation::<S>::new(
-        grains,
-        params,
-        dem,
-        walls,
-        Globals::default(),
-        Box::new(halo),
-    )?;
+    let sim =
+        walls
+            .into()
+            .simulation::<S>(grains, params, dem, Globals::default(), Box::new(halo))?;
     write_restart(&path, &restart_of(&sim))?;
     Ok(sim)
 }
@@ -138,7 +177,7 @@ impl DemReport {
 /// are the project's. Results are bit-identical on any number of threads and ranks.
 pub fn run_dem<S: DemScheme>(
     args: &RunArgs,
-    walls: Vec<Wall>,
+    walls: impl Into<DemWalls>,
     hooks: &mut impl DemHooks,
 ) -> Result<DemReport, DriverError> {
     // as `run`: an existing pool is kept, and only the main thread joins a new one
@@ -146,7 +185,7 @@ pub fn run_dem<S: DemScheme>(
         let _ = join_thread_pool(None);
     }
     let processes = Processes::start()?;
-    let result = run_dem_on::<S>(&processes, args, walls, hooks);
+    let result = run_dem_on::<S>(&processes, args, walls.into(), hooks);
     processes.report("run", result)
 }
 
@@ -154,7 +193,7 @@ pub fn run_dem<S: DemScheme>(
 pub(super) fn start_dem<S: DemScheme>(
     processes: &Processes,
     args: &RunArgs,
-    walls: Vec<Wall>,
+    walls: impl Into<DemWalls>,
 ) -> Result<(DemSimulation<S>, Vec<usize>), DriverError> {
     let input = check_names(args).and_then(|input| {
         let first = read_restart::<DVec3, DemParticle>(&input)?;
@@ -175,11 +214,10 @@ pub(super) fn start_dem<S: DemScheme>(
     restart.globals.out_step = args.step;
     let dem = dem_params_of::<S>(&restart)?;
     let halo = processes.halo::<DVec3, DemParticle>(restart.params.boundaries(), &split);
-    let sim = DemSimulation::new(
+    let sim = walls.into().simulation(
         restart.particles,
         restart.params,
         dem,
-        walls,
         restart.globals,
         halo,
     )?;
@@ -189,7 +227,7 @@ pub(super) fn start_dem<S: DemScheme>(
 fn run_dem_on<S: DemScheme>(
     processes: &Processes,
     args: &RunArgs,
-    walls: Vec<Wall>,
+    walls: DemWalls,
     hooks: &mut impl DemHooks,
 ) -> Result<DemReport, DriverError> {
     let (rank, ranks) = (processes.rank(), processes.size());

@@ -10,7 +10,7 @@ mod setup;
 mod threads;
 
 pub use coupled::{grains_base, run_coupled, write_coupled_initial, CouplingSetup};
-pub use dem::{dem_simulation, run_dem, write_dem_initial, DemReport};
+pub use dem::{dem_simulation, run_dem, write_dem_initial, DemReport, DemWalls};
 pub use error::{exit_on_error, DriverError};
 use processes::{refuse_multiple_ranks, Processes};
 pub use progress::Progress;
