@@ -350,6 +350,7 @@ where
             },
             radius: COUPLING_RADIUS_OVER_H * params.hfac * params.psep,
             floor: POROSITY_FLOOR,
+            wall_spacing: None,
         },
         drag: C::Drag::default(),
         release: params.damptime,

@@ -18,6 +18,10 @@ pub struct CouplingConstants {
     pub radius: f64,
     /// The porosity floor, in (0, 1) (0.37 in the seed).
     pub floor: f64,
+    /// The lattice spacing (BFAC·PSEP) of the fluid's wall particles, which the grains collide
+    /// with ([`crate::dem::scheme::DemScheme::WALL_PARTICLE_CONTACTS`]); `None` if the fluid has
+    /// no wall particles.
+    pub wall_spacing: Option<f64>,
 }
 
 impl CouplingConstants {
@@ -82,6 +86,7 @@ mod tests {
             },
             radius: 1.2e-3,
             floor: 0.37,
+            wall_spacing: None,
         }
     }
 

@@ -17,7 +17,9 @@
 //!   ε times its pressure and viscous forces, [`super::separate_drags`]);
 //! - **timestep_limit**: τ_p/5 of the lightest grain (or, with `LIQ_DEM_VARIABLE_TIMESTEP`,
 //!   0.1 |u − v|/|a_drag|);
-//! - **after_end** (the fluid at t_{n+1}): the DEM stage sub-steps at its own DEM_DT from t_n
+//! - **after_end** (the fluid at t_{n+1}): with `WALL_PARTICLE_CONTACTS`, the surface of the
+//!   fluid's wall particles (owned and ghosts) given to the grains again if the fluid was rebuilt
+//!   or its walls move ([`crate::dem::particle_walls`]); the DEM stage sub-steps at its own DEM_DT from t_n
 //!   to t_{n+1} ([`DemSimulation::run_until`]; the last sub-step shortened), never at a
 //!   fraction of the fluid step (§5 item 1). Each sub-step adds the held acceleration f_j/m_j
 //!   to both half kicks, so over the step the grains gain exactly the impulse Σ f_j (δ0+δ1)/2
@@ -37,6 +39,7 @@ use super::separate_drags::{moving, separate_drags, Moving};
 use crate::cross::CrossLists;
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
+use crate::dem::particle_walls::WallParticle;
 use crate::dem::scheme::DemScheme;
 use crate::dem::simulation::DemSimulation;
 use crate::error::SimError;
@@ -85,6 +88,9 @@ pub struct Coupling<C: CouplingScheme, H = NoHooks> {
     /// The DEM stage's failure in the last step (hooks cannot return one), taken by
     /// [`Coupling::take_failure`].
     failure: Option<SimError>,
+    /// With wall particles the grains collide with: the fluid's rebuild count when their
+    /// surface was made, and whether they move (then it is made again every step).
+    walls_made: Option<(u64, bool)>,
 }
 
 impl<C: CouplingScheme, H> Coupling<C, H> {
@@ -117,8 +123,38 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
         let reach = constants.radius * (1.0 + crate::cross::CROSS_SKIN);
         dem.data.set_ghost_margin(reach);
         dem.data.rebuild()?;
-        fluid.set_ghost_margin(reach);
+        let walls = fluid.locals().iter().filter(|p| is_wall(p));
+        let (mut count, moving) = walls.fold(([0.0], false), |(n, moving), p| {
+            ([n[0] + 1.0], moving || p.vhat != DVec3::ZERO)
+        });
+        fluid.halo().sum_all(&mut count);
+        let moving = fluid.halo().min_all(if moving { 0.0 } else { 1.0 }) == 0.0;
+        let spacing = match constants.wall_spacing {
+            _ if !<C::Dem as DemScheme>::WALL_PARTICLE_CONTACTS || count[0] == 0.0 => None,
+            Some(s) => Some(s),
+            None => {
+                return Err(SimError::Config(format!(
+                    "the fluid has {} wall particles, which the grains collide with \
+                     (WALL_PARTICLE_CONTACTS): set CouplingConstants::wall_spacing to their \
+                     spacing BFAC·PSEP, or turn the contacts off with \
+                     LIQ_DEM_CUSTOM_WALL_CONTACTS",
+                    count[0]
+                )))
+            }
+        };
+        // the grains' wall surface needs the fluid's wall particles within H_max + 3s of the
+        // sub-domain (`ParticleWalls::new`)
+        let margin = spacing.map_or(reach, |s| reach.max(dem.particle_wall_reach() + 5.0 * s));
+        fluid.set_ghost_margin(margin);
         fluid.rebuild()?;
+        let walls_made = match spacing {
+            Some(s) => {
+                dem.load_wall_particles(&fluid_walls(fluid), s)?;
+                dem.start()?;
+                Some((fluid.rebuilds(), moving))
+            }
+            None => None,
+        };
         let gravity = dem.dem.gravity;
         let limit = if d.is_finite() {
             constants.time_step_limit(d, density)
@@ -144,6 +180,7 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
             moving: Vec::new(),
             limit,
             failure: None,
+            walls_made,
         })
     }
 
@@ -330,6 +367,23 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
         self.take_failure()
     }
 
+    /// Give the grains the surface of the fluid's wall particles again if the fluid has been
+    /// rebuilt since it was made, or its walls move (collective: every rank rebuilds together).
+    fn remake_walls(
+        &mut self,
+        fluid: &ParticleData<DVec3, Particle<DVec3>>,
+    ) -> Result<(), SimError> {
+        let Some((made, moving)) = self.walls_made else {
+            return Ok(());
+        };
+        if moving || made != fluid.rebuilds() {
+            let spacing = self.constants.wall_spacing.unwrap_or_default();
+            self.dem.load_wall_particles(&fluid_walls(fluid), spacing)?;
+            self.walls_made = Some((fluid.rebuilds(), moving));
+        }
+        Ok(())
+    }
+
     /// Step the grains to the fluid's time (held until the release time).
     fn advance_grains(&mut self, time: f64) -> Result<(), SimError> {
         if time <= self.release {
@@ -341,6 +395,26 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
         }
         self.dem.run_until(time, &mut NoHooks, |_| {})
     }
+}
+
+/// Whether a fluid particle is a wall particle the grains collide with (sphBoundary, boundary).
+fn is_wall(p: &Particle<DVec3>) -> bool {
+    matches!(p.iam, Kind::SphBoundary | Kind::Boundary)
+}
+
+/// The fluid's wall particles (sphBoundary and boundary kinds, owned and ghosts) as the grains see
+/// them: at their positions, moving with their prescribed velocity v̂.
+fn fluid_walls(fluid: &ParticleData<DVec3, Particle<DVec3>>) -> Vec<WallParticle> {
+    fluid
+        .all()
+        .iter()
+        .filter(|p| is_wall(p))
+        .map(|p| WallParticle {
+            tag: p.tag,
+            r: p.r,
+            v: p.vhat,
+        })
+        .collect()
 }
 
 /// The largest grain diameter d_max and the smallest ρ_p d² (the grain of the shortest Stokes
@@ -391,7 +465,10 @@ impl<C: CouplingScheme, H: CustomSim<DVec3>> CustomSim<DVec3> for Coupling<C, H>
     }
     fn after_end(&mut self, data: &mut ParticleData<DVec3>) {
         let t0 = Instant::now();
-        if let Err(e) = self.advance_grains(data.globals.time) {
+        let advanced = self
+            .remake_walls(data)
+            .and_then(|()| self.advance_grains(data.globals.time));
+        if let Err(e) = advanced {
             self.failure.get_or_insert(e);
         }
         data.globals.timers.grains += t0.elapsed().as_secs_f64();
