@@ -335,6 +335,11 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         &self.r_build
     }
 
+    /// The Verlet skin of the lists: they hold while no particle has moved more than half of it.
+    pub fn skin(&self) -> f64 {
+        self.skin
+    }
+
     /// True if the lists built at the last rebuild still hold when no particle has moved more
     /// than `moved` since (agreed over the ranks by the caller): 2·moved below the Verlet skin.
     pub fn lists_hold(&self, moved: f64) -> bool {

@@ -197,7 +197,7 @@ fn launched<T: DemScheme<Law = Linear>>(floor: &Floor) -> (DemSimulation<T>, f64
 
 /// (b) A grain resting on the floor, launched along it at 0.1 m/s with μ = 0.3: it slides, then
 /// rolls, over 3.7 spacings. Its normal force must stay its weight to 1e-6 of it as it passes
-/// over the particles (measured 5.4e-11, the round-off of δ = R − d), its height the rest height
+/// over the particles (measured 5.9e-11, the round-off of δ = R − d), its height the rest height
 /// to 1e-9 R (measured 7e-15 R), and its path the one it takes on the plane to 1e-9 R (measured
 /// 4e-12 R).
 #[test]

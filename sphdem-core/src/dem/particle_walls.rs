@@ -52,12 +52,13 @@
 //! particle would be reset each time the grain rolls off one, which is the bumpiness again.
 //!
 //! The surface points are found once, when the walls are given (or, in a coupled scene, each
-//! time the fluid's particles are rebuilt), and kept in a cell grid over this rank's sub-domain
-//! with the cells of each grain's search sorted by tag and position, so a grain's contact sums
-//! them in the same order on any number of ranks.
+//! time the fluid's particles are rebuilt or its walls move), and kept in a cell grid over this
+//! rank's sub-domain, the points of each cell sorted by tag and position, from which the DEM
+//! stage lists each grain's candidates at each rebuild ([`ParticleWalls::list`]): a grain's
+//! contact sums them in the same order on any number of threads and ranks.
 
 use crate::error::SimError;
-use crate::neighbours::CellGrid;
+use crate::neighbours::{CellGrid, VerletLists};
 use glam::DVec3;
 use rayon::prelude::*;
 
@@ -135,7 +136,7 @@ pub struct ParticleWalls {
     /// The largest kernel radius H a grain may use: the cell size of the grid.
     reach: f64,
     grid: CellGrid<DVec3>,
-    /// The surface points in the grid's entry order.
+    /// The surface points (the grid's entries index them).
     surface: Vec<SurfacePoint>,
 }
 
@@ -205,16 +206,11 @@ impl ParticleWalls {
         let mut grid = CellGrid::default();
         grid.reshape(lower - DVec3::splat(pad), upper + DVec3::splat(pad), h_max);
         grid.fill(points.len(), |i| (points[i].r, 0.0));
-        let surface = grid
-            .entries()
-            .iter()
-            .map(|e| points[e.index as usize])
-            .collect();
         Ok(ParticleWalls {
             spacing,
             reach: h_max,
             grid,
-            surface,
+            surface: points,
         })
     }
 
@@ -228,29 +224,60 @@ impl ParticleWalls {
         self.spacing
     }
 
+    /// Fill `lists` with the surface points within H_max + `margin` of each of `n` points
+    /// (`point(i)`), in the grid's order: the candidates of [`ParticleWalls::touch_among`] while
+    /// no point has moved more than `margin`.
+    pub fn list(
+        &self,
+        lists: &mut VerletLists,
+        n: usize,
+        point: impl Fn(usize) -> DVec3 + Sync,
+        margin: f64,
+    ) {
+        lists.build_cross(&self.grid, n, point, self.reach + margin);
+    }
+
     /// The reconstructed contact (n, δ, v_wall) of a sphere of `radius` at `r` whose law acts
     /// up to the height `reach` = ρ over a wall (see the module documentation), or `None` if no
-    /// surface point is within H = ρ + 2s.
-    #[inline]
+    /// surface point is within H = ρ + 2s (H at most the H_max the walls were made for).
     pub fn touch(&self, r: DVec3, radius: f64, reach: f64) -> Option<(DVec3, f64, DVec3)> {
+        let entries = self.grid.entries();
+        let near = self.grid.rows(r);
+        let candidates = near
+            .ranges()
+            .iter()
+            .flat_map(|&(a, b)| &entries[a as usize..b as usize])
+            .map(|e| e.index);
+        self.touch_among(r, radius, reach, candidates)
+    }
+
+    /// [`ParticleWalls::touch`] among the surface points `candidates` (every one within H of
+    /// `r`, in the grid's order: a list of [`ParticleWalls::list`]).
+    #[inline]
+    pub fn touch_among(
+        &self,
+        r: DVec3,
+        radius: f64,
+        reach: f64,
+        candidates: impl IntoIterator<Item = u32>,
+    ) -> Option<(DVec3, f64, DVec3)> {
         let s = self.spacing;
         let h = (reach + 2.0 * s).min(self.reach);
-        let (h2, half) = (h * h, 0.5 * s);
+        let (h2, inv_h, half, inv_half) = (h * h, 1.0 / h, 0.5 * s, 2.0 / s);
         let (mut sum, mut d, mut n, mut v) = (0.0, 0.0, DVec3::ZERO, DVec3::ZERO);
-        for &(a, b) in self.grid.rows(r).ranges() {
-            for p in &self.surface[a as usize..b as usize] {
-                let dr = r - p.r;
-                let q2 = dr.length_squared();
-                let above = dr.dot(p.n);
-                if q2 >= h2 || above <= 0.0 {
-                    continue;
-                }
-                let w = wendland(q2.sqrt() / h) * smooth_step(above / half);
-                sum += w;
-                d += w * (above - half);
-                n += p.n * w;
-                v += p.v * w;
+        for k in candidates {
+            let p = &self.surface[k as usize];
+            let dr = r - p.r;
+            let q2 = dr.length_squared();
+            let above = dr.dot(p.n);
+            if q2 >= h2 || above <= 0.0 {
+                continue;
             }
+            let w = wendland(q2.sqrt() * inv_h) * smooth_step(above * inv_half);
+            sum += w;
+            d += w * (above - half);
+            n += p.n * w;
+            v += p.v * w;
         }
         if sum <= 0.0 {
             return None;

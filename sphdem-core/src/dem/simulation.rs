@@ -27,7 +27,7 @@ use crate::data::ParticleData;
 use crate::error::SimError;
 use crate::globals::Globals;
 use crate::halo::Halo;
-use crate::neighbours::Located;
+use crate::neighbours::{Located, VerletLists};
 use crate::params::Params;
 use crate::particle::Kind;
 use crate::species::Species;
@@ -117,6 +117,10 @@ struct Working {
     /// With `COUPLED`, each owned grain's acceleration from the fluid (the mean over the block
     /// with `DEM_BLOCK`); empty otherwise.
     fluid: Vec<DVec3>,
+    /// With wall particles, each owned grain's candidate surface points, within the largest
+    /// kernel radius and the Verlet skin (built at each check-out, so they hold until the next
+    /// rebuild).
+    wall_lists: VerletLists,
 }
 
 /// What a grain's contacts read of the other body: its position, radius, mass and tag, and its
@@ -610,6 +614,19 @@ impl<S: DemScheme> DemSimulation<S> {
         w.next.clear();
         w.next.resize(locals.len(), History::EMPTY);
         w.predicted.resize(all.len(), Predicted::default());
+        if let Some(walls) = self
+            .particle_walls
+            .as_ref()
+            .filter(|_| S::WALL_PARTICLE_CONTACTS)
+        {
+            let motion = &w.motion;
+            walls.list(
+                &mut w.wall_lists,
+                locals.len(),
+                |i| motion[i].r,
+                self.data.skin(),
+            );
+        }
         if S::COUPLED {
             w.fluid.clear();
             w.fluid.par_extend(locals.par_iter().map(|g| g.fluid));
@@ -776,7 +793,8 @@ impl<S: DemScheme> DemSimulation<S> {
             .particle_walls
             .as_ref()
             .filter(|_| S::WALL_PARTICLE_CONTACTS);
-        let (predicted, bodies, fluid) = (&w.predicted, &w.bodies, &w.fluid);
+        let (predicted, bodies, fluid, wall_lists) =
+            (&w.predicted, &w.bodies, &w.fluid, &w.wall_lists);
         let n = w.contacts.len();
         let (overflow, sound) = w.motion[..n]
             .par_iter_mut()
@@ -806,9 +824,10 @@ impl<S: DemScheme> DemSimulation<S> {
                     sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
                 }
                 // the surface of the wall particles, a wall as the ones above
-                if let Some((n, delta, v_wall)) =
-                    particle_walls.and_then(|w| w.touch(a.r, a.radius, p.law.wall_reach(a.radius)))
-                {
+                if let Some((n, delta, v_wall)) = particle_walls.and_then(|w| {
+                    let candidates = wall_lists.of(i).iter().copied();
+                    w.touch_among(a.r, a.radius, p.law.wall_reach(a.radius), candidates)
+                }) {
                     let c = Contact::with_wall(n, delta, a.radius, a.v, a.omega, v_wall);
                     let tag = PARTICLE_WALL_TAG;
                     sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
