@@ -343,7 +343,8 @@ fn a_run_continued_from_its_state_is_bit_identical() {
     assert_eq!(rest_of.data.locals()[0], whole.data.locals()[0]);
 }
 
-/// A grain placed through the particle floor is refused at the start, naming it.
+/// Refused in one line each: a grain placed through the particle floor (naming it), a bad
+/// spacing, and a wall of one layer.
 #[test]
 fn a_grain_cut_by_the_particle_floor_is_refused() {
     let bounds = closed_box().boundaries::<DVec3>();
@@ -363,4 +364,35 @@ fn a_grain_cut_by_the_particle_floor_is_refused() {
     );
     let msg = s.set_wall_particles(&floor(), -S).unwrap_err().to_string();
     assert!(msg.contains("spacing -0.001"), "{msg}");
+    // one layer across the whole periodic box: no particle with a free side
+    let mut p = closed_box();
+    p.periodic = [true, true, false];
+    let bounds = p.boundaries::<DVec3>();
+    let mut s = DemSimulation::<Walled>::new(
+        vec![grain(DVec3::new(0.0, 0.0, 2.0 * R), DVec3::ZERO)],
+        p,
+        params(0.5, 0.3, 0.0),
+        vec![],
+        Globals::default(),
+        Box::new(SerialHalo::new(bounds)),
+    )
+    .unwrap();
+    let layer = plane_walls(
+        DVec3::new(-0.01, -0.01, 0.0),
+        DVec3::X * 0.02,
+        DVec3::Y * 0.02,
+        DVec3::Z,
+        S,
+        1,
+    )
+    .unwrap();
+    let msg = s
+        .set_wall_particles(&WallParticle::at_rest(&layer, 0), S)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        msg.contains("400 wall particles") && msg.contains("two layers"),
+        "{msg}"
+    );
+    assert!(!msg.contains('\n'), "{msg}");
 }

@@ -375,8 +375,10 @@ impl<S: DemScheme> DemSimulation<S> {
     /// walls stay where they are; their velocity moves their surface (a belt). Along a periodic
     /// axis the walls within the box are kept (a lattice whose spacing divides the box's length
     /// continues across the face) and the grains see their images. Call it after [`DemSimulation::new`], and again
-    /// after a restart (the walls are not in the grains' restart). Refused: a spacing that is not
-    /// a positive number, and at step 0 a grain that the surface cuts through.
+    /// after a restart (the walls are not in the grains' restart). A wall needs at least two
+    /// layers: the particles of a single layer have no free side, so the grains see only its
+    /// edges. Refused: a spacing that is not a positive number, walls of which no particle has a
+    /// free side, and at step 0 a grain that the surface cuts through.
     pub fn set_wall_particles(
         &mut self,
         walls: &[WallParticle],
@@ -411,6 +413,15 @@ impl<S: DemScheme> DemSimulation<S> {
             all.extend(images);
         }
         self.load_wall_particles(&all, spacing)?;
+        let mut surface = [self.particle_walls().map_or(0, |w| w.surface_points()) as f64];
+        self.data.halo().sum_all(&mut surface);
+        if !walls.is_empty() && surface[0] == 0.0 {
+            return Err(SimError::Config(format!(
+                "none of the {} wall particles has a free side, so the grains would not see them: \
+                 lay a wall out in at least two layers (the generators' `layers`)",
+                walls.len()
+            )));
+        }
         self.start()
     }
 
