@@ -3,8 +3,8 @@
 //! rotation (Allen & Tildesley, the scheme of LIGGGHTS):
 //!
 //! 1. v ← v + (Δt/2) a, ω ← ω + (Δt/2) α; r ← r + Δt v (half kick, drift);
-//! 2. refresh the neighbour structure and ghosts; contact forces and torques at the new
-//!    positions, with the velocities predicted to the full step, v + (Δt/2) a_old (the
+//! 2. refresh the neighbour structure and ghosts; contact forces and torques (of the other
+//!    grains, the declared walls and the wall particles' surface) at the new positions, with the velocities predicted to the full step, v + (Δt/2) a_old (the
 //!    half-step velocity alone makes the dashpot first-order accurate: at e = 0.1 and
 //!    Δt = t_c/50 it gives e = 0.087); gravity; the [`DemHooks::after_forces`] hook;
 //! 3. v ← v + (Δt/2) a, ω ← ω + (Δt/2) α (second half kick).
@@ -17,7 +17,10 @@
 
 use super::contact::{reduced, Contact, NormalLaw};
 use super::params::{DemParams, LawConstants};
-use super::particle::{Body, DemMotion, DemParticle, MAX_CONTACTS, NO_CONTACT, WALL_TAG};
+use super::particle::{
+    Body, DemMotion, DemParticle, MAX_CONTACTS, MAX_WALLS, NO_CONTACT, PARTICLE_WALL_TAG, WALL_TAG,
+};
+use super::particle_walls::{ParticleWalls, WallParticle};
 use super::scheme::DemScheme;
 use super::wall::Wall;
 use crate::data::ParticleData;
@@ -25,7 +28,7 @@ use crate::error::SimError;
 use crate::globals::Globals;
 use crate::halo::exact_sum::split_independent_sum;
 use crate::halo::Halo;
-use crate::neighbours::Located;
+use crate::neighbours::{Located, VerletLists};
 use crate::params::Params;
 use crate::particle::Kind;
 use crate::species::Species;
@@ -115,6 +118,10 @@ struct Working {
     /// With `COUPLED`, each owned grain's acceleration from the fluid (the mean over the block
     /// with `DEM_BLOCK`); empty otherwise.
     fluid: Vec<DVec3>,
+    /// With wall particles, each owned grain's candidate surface points, within the largest
+    /// kernel radius and the Verlet skin (built at each check-out, so they hold until the next
+    /// rebuild).
+    wall_lists: VerletLists,
 }
 
 /// What a grain's contacts read of the other body: its position, radius, mass and tag, and its
@@ -285,6 +292,9 @@ pub struct DemSimulation<S: DemScheme> {
     pub dem: DemParams<S::Law>,
     /// The walls the project declares.
     pub walls: Vec<Wall>,
+    /// The surface of the wall particles the grains collide with, if any are given
+    /// ([`DemSimulation::set_wall_particles`]; in a coupled scene the fluid's).
+    particle_walls: Option<ParticleWalls>,
     work: Working,
     _scheme: PhantomData<S>,
 }
@@ -309,6 +319,13 @@ impl<S: DemScheme> DemSimulation<S> {
                 params.ghost[face]
             )));
         }
+        if walls.len() > MAX_WALLS {
+            return Err(SimError::Config(format!(
+                "{} walls are declared, more than the {MAX_WALLS} a contact history tells apart; \
+                 make walls of particles instead (DemSimulation::set_wall_particles)",
+                walls.len()
+            )));
+        }
         if let Some(g) = grains.iter().find(|g| g.tag >= WALL_TAG) {
             return Err(SimError::Config(format!(
                 "grain tag {} is reserved for walls in the contact history (tags from {WALL_TAG} \
@@ -324,26 +341,119 @@ impl<S: DemScheme> DemSimulation<S> {
             params,
             dem,
             walls,
+            particle_walls: None,
             work: Working::default(),
             _scheme: PhantomData,
         };
         sim.check_time_step()?;
         sim.data.rebuild()?;
-        // a run continued from a later restart holds contacts and its accelerations: only the
-        // initial state is checked, and given the accelerations a(0) of its positions and
-        // velocities, which the first half kick needs
-        if sim.data.globals.step == 0 {
-            let overlap = sim.first_overlap();
-            sim.data.halo().agree(overlap)?;
-            let dt = sim.dem.dt;
-            sim.check_out();
-            sim.predict(0, 0.5 * dt);
-            sim.contact_forces(dt, false)?;
-            sim.data.sync_ghost_states(&mut sim.work.motion);
-            sim.check_in();
-        }
+        sim.start()?;
         sim.data.globals.dt = sim.dem.dt;
         Ok(sim)
+    }
+
+    /// A run continued from a later restart holds contacts and its accelerations: only the
+    /// initial state (step 0) is checked, and given the accelerations a(0) of its positions and
+    /// velocities, which the first half kick needs.
+    pub(crate) fn start(&mut self) -> Result<(), SimError> {
+        if self.data.globals.step == 0 {
+            let overlap = self.first_overlap();
+            self.data.halo().agree(overlap)?;
+            let dt = self.dem.dt;
+            self.check_out();
+            self.predict(0, 0.5 * dt);
+            self.contact_forces(dt, false)?;
+            self.data.sync_ghost_states(&mut self.work.motion);
+            self.check_in();
+        }
+        Ok(())
+    }
+
+    /// Let the grains collide with the wall particles `walls` (every one of the scene, the same
+    /// on every rank), laid out at the lattice spacing `spacing`, through the surface
+    /// reconstructed from them ([`crate::dem::particle_walls`]): with
+    /// [`DemScheme::WALL_PARTICLE_CONTACTS`] (the default), in place of any given before. The
+    /// walls stay where they are; their velocity moves their surface (a belt). Along a periodic
+    /// axis the walls within the box are kept (a lattice whose spacing divides the box's length
+    /// continues across the face) and the grains see their images. Call it after [`DemSimulation::new`], and again
+    /// after a restart (the walls are not in the grains' restart). A wall needs at least two
+    /// layers: the particles of a single layer have no free side, so the grains see only its
+    /// edges. Refused: a spacing that is not a positive number, walls of which no particle has a
+    /// free side, and at step 0 a grain that the surface cuts through.
+    pub fn set_wall_particles(
+        &mut self,
+        walls: &[WallParticle],
+        spacing: f64,
+    ) -> Result<(), SimError> {
+        // the walls `ParticleWalls::new` needs: within H_max + 3s of the box
+        let pad = self.particle_wall_reach() + 5.0 * spacing;
+        let periodic = |d: usize| self.params.periodic[d];
+        let (rmin, rmax) = (self.params.rmin, self.params.rmax);
+        let mut all: Vec<WallParticle> = walls
+            .iter()
+            .filter(|w| (0..3).all(|d| !periodic(d) || (w.r[d] >= rmin[d] && w.r[d] < rmax[d])))
+            .copied()
+            .collect();
+        for d in (0..3).filter(|&d| periodic(d)) {
+            let (lo, hi) = (rmin[d], rmax[d]);
+            let shift = DVec3::AXES[d] * (hi - lo);
+            let images: Vec<WallParticle> = all
+                .iter()
+                .flat_map(|w| {
+                    let up = (w.r[d] < lo + pad).then_some(WallParticle {
+                        r: w.r + shift,
+                        ..*w
+                    });
+                    let down = (w.r[d] > hi - pad).then_some(WallParticle {
+                        r: w.r - shift,
+                        ..*w
+                    });
+                    up.into_iter().chain(down)
+                })
+                .collect();
+            all.extend(images);
+        }
+        self.load_wall_particles(&all, spacing)?;
+        let mut surface = [self.particle_walls().map_or(0, |w| w.surface_points()) as f64];
+        self.data.halo().sum_all(&mut surface);
+        if !walls.is_empty() && surface[0] == 0.0 {
+            return Err(SimError::Config(format!(
+                "none of the {} wall particles has a free side, so the grains would not see them: \
+                 lay a wall out in at least two layers (the generators' `layers`)",
+                walls.len()
+            )));
+        }
+        self.start()
+    }
+
+    /// The surface of the wall particles `walls` (with their periodic images: every one within
+    /// reach of this rank's sub-domain), for the grains of this scene (collective).
+    pub(crate) fn load_wall_particles(
+        &mut self,
+        walls: &[WallParticle],
+        spacing: f64,
+    ) -> Result<(), SimError> {
+        let reach = self.particle_wall_reach();
+        let (lower, upper) = self.data.halo().sub_domain();
+        self.particle_walls = Some(ParticleWalls::new(walls, spacing, reach, lower, upper)?);
+        Ok(())
+    }
+
+    /// ρ(R_max), the law's reach over a wall for the largest grain over all ranks, and 5 % more:
+    /// the particle-wall contacts' kernels reach at most 2s beyond it.
+    pub(crate) fn particle_wall_reach(&self) -> f64 {
+        let r_max = self
+            .data
+            .locals()
+            .iter()
+            .fold(0.0f64, |r, g| r.max(g.radius));
+        let r_max = -self.data.halo().min_all(-r_max);
+        1.05 * self.dem.law.wall_reach(r_max)
+    }
+
+    /// The surface of the wall particles, if the grains have one.
+    pub fn particle_walls(&self) -> Option<&ParticleWalls> {
+        self.particle_walls.as_ref()
     }
 
     /// The global variables.
@@ -403,6 +513,18 @@ impl<S: DemScheme> DemSimulation<S> {
                         a.tag
                     )));
                 }
+            }
+            if let Some((_, delta, _)) = self
+                .particle_walls()
+                .filter(|_| S::WALL_PARTICLE_CONTACTS)
+                .and_then(|w| w.touch(a.r, a.radius, self.dem.law.wall_reach(a.radius)))
+                .filter(|&(_, delta, _)| delta > 0.0)
+            {
+                return Err(SimError::Config(format!(
+                    "the wall particles' surface cuts through grain tag {} at the start (overlap \
+                     {delta:.3e} m); move the walls or the grains",
+                    a.tag
+                )));
             }
             if S::NO_DEM_CONTACTS {
                 continue;
@@ -504,6 +626,19 @@ impl<S: DemScheme> DemSimulation<S> {
         w.next.clear();
         w.next.resize(locals.len(), History::EMPTY);
         w.predicted.resize(all.len(), Predicted::default());
+        if let Some(walls) = self
+            .particle_walls
+            .as_ref()
+            .filter(|_| S::WALL_PARTICLE_CONTACTS)
+        {
+            let motion = &w.motion;
+            walls.list(
+                &mut w.wall_lists,
+                locals.len(),
+                |i| motion[i].r,
+                self.data.skin(),
+            );
+        }
         if S::COUPLED {
             w.fluid.clear();
             w.fluid.par_extend(locals.par_iter().map(|g| g.fluid));
@@ -666,7 +801,12 @@ impl<S: DemScheme> DemSimulation<S> {
         let half = 0.5 * dt;
         let w = &mut self.work;
         let (walls, gravity, data) = (&self.walls, p.gravity, &self.data);
-        let (predicted, bodies, fluid) = (&w.predicted, &w.bodies, &w.fluid);
+        let particle_walls = self
+            .particle_walls
+            .as_ref()
+            .filter(|_| S::WALL_PARTICLE_CONTACTS);
+        let (predicted, bodies, fluid, wall_lists) =
+            (&w.predicted, &w.bodies, &w.fluid, &w.wall_lists);
         let n = w.contacts.len();
         let (overflow, sound) = w.motion[..n]
             .par_iter_mut()
@@ -693,6 +833,15 @@ impl<S: DemScheme> DemSimulation<S> {
                     let c = Contact::with_wall(n, delta, a.radius, a.v, a.omega, wall.velocity());
                     // a wall is a body of infinite mass and radius: m* = m, R* = R
                     let tag = WALL_TAG + k as u64;
+                    sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
+                }
+                // the surface of the wall particles, a wall as the ones above
+                if let Some((n, delta, v_wall)) = particle_walls.and_then(|w| {
+                    let candidates = wall_lists.of(i).iter().copied();
+                    w.touch_among(a.r, a.radius, p.law.wall_reach(a.radius), candidates)
+                }) {
+                    let c = Contact::with_wall(n, delta, a.radius, a.v, a.omega, v_wall);
+                    let tag = PARTICLE_WALL_TAG;
                     sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
                 }
                 let overflow = sum.finish::<S>(motion, &bodies[i], gravity).then_some(i);
