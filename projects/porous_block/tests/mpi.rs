@@ -7,7 +7,7 @@
 use glam::DVec3;
 use sphdem_core::dem::particle::DemParticle;
 use sphdem_core::particle::Particle;
-use sphdem_io::restart::read_restart_all;
+use sphdem_io::restart::particles_by_tag;
 use sphdem_mpi::launcher::{mpirun, succeed};
 use std::path::Path;
 use std::process::Command;
@@ -23,15 +23,10 @@ fn check(mut command: Command) {
 
 /// The fluid and the grains of restart `step` of run `base`, by tag.
 fn state(base: &str, step: u64) -> (Vec<Particle<DVec3>>, Vec<DemParticle>) {
-    let mut fluid = read_restart_all::<DVec3, Particle<DVec3>>(base, step)
-        .unwrap()
-        .particles;
-    fluid.sort_by_key(|p| p.tag);
-    let mut grains = read_restart_all::<DVec3, DemParticle>(&format!("{base}Dem"), step)
-        .unwrap()
-        .particles;
-    grains.sort_by_key(|p| p.tag);
-    (fluid, grains)
+    (
+        particles_by_tag::<DVec3, Particle<DVec3>>(base, step).unwrap(),
+        particles_by_tag::<DVec3, DemParticle>(&format!("{base}Dem"), step).unwrap(),
+    )
 }
 
 #[test]

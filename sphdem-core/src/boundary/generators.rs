@@ -318,14 +318,14 @@ pub fn boundary_particles<V: Vector>(
     h: f64,
     first_tag: u64,
 ) -> Vec<Particle<V>> {
-    let mass = dens * spacing.powi(V::NDIM as i32);
-    sites
-        .iter()
-        .enumerate()
-        .map(|(k, &(r, normal))| Particle {
+    let positions: Vec<V> = sites.iter().map(|&(r, _)| r).collect();
+    wall_particles(&positions, V::ZERO, dens, spacing, h, first_tag)
+        .into_iter()
+        .zip(sites)
+        .map(|(p, &(_, normal))| Particle {
             iam: Kind::Boundary,
             normal,
-            ..Particle::sph(first_tag + k as u64, r, V::ZERO, dens, mass, h)
+            ..p
         })
         .collect()
 }
