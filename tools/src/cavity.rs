@@ -25,13 +25,20 @@ fn read_flow(out: &str, k: u64, h: f64) -> Result<Flow, DriverError> {
     Ok(Flow::new(points, h))
 }
 
-/// Run the cavity at `nx` particles across and Reynolds number `re` into `dir`; true when the
-/// largest deviation from Ghia's tables is within `bound` of the lid speed.
-pub fn validate_cavity(nx: usize, re: f64, dir: &Path, bound: f64) -> Result<bool, DriverError> {
+/// Run the cavity at `nx` particles across and Reynolds number `re` to time `maxtime` into
+/// `dir`; true when the largest deviation from Ghia's tables is within `bound` of the lid speed.
+pub fn validate_cavity(
+    nx: usize,
+    re: f64,
+    maxtime: f64,
+    dir: &Path,
+    bound: f64,
+) -> Result<bool, DriverError> {
     make_dir(dir)?;
     let case = Case {
         nx,
         re,
+        maxtime,
         ..Case::default()
     };
     eprintln!(

@@ -38,7 +38,7 @@ use sphdem_mpi::driver::{
     exit_on_error, join_thread_pool, run, write_initial, DriverError, RunArgs, SetupArgs,
 };
 use std::path::{Path, PathBuf};
-use taylor_green::{decay, exact_decay, Case, Hooks, TaylorGreen};
+use taylor_green::{decay, decay_3d, exact_decay, Case, Hooks, TaylorGreen};
 
 #[derive(Parser)]
 #[command(
@@ -150,6 +150,9 @@ enum Command {
         /// Coulomb friction coefficient (dem_impacts)
         #[arg(long, default_value_t = 0.3)]
         friction: f64,
+        /// End time (lid_driven_cavity, default 20: steady at Re = 100; Re = 1000 takes longer)
+        #[arg(long)]
+        maxtime: Option<f64>,
     },
     /// One error over a list of cases: table, CSV and PNG (sediment: --nx or --fluids;
     /// porous_block: --porosities, --periodic)
@@ -198,6 +201,10 @@ enum Command {
         /// Lattice layers (dem_settling: 36 gives 28 224 grains)
         #[arg(long, default_value_t = 36)]
         layers: usize,
+        /// Dimensions of the taylor_green runs: 2, or 3 for the vortex extruded along z in the
+        /// unit cube (nx³ particles; default nx 12,16,24)
+        #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+        dim: u8,
     },
     /// Strong scaling under MPI: the same run on each number of ranks (builds the case with
     /// `--features mpi`; needs libopenmpi-dev libclang-dev and mpirun)
@@ -477,9 +484,16 @@ fn order(nx: &[usize], err: &[f64]) -> f64 {
     -sxy / sxx
 }
 
-fn bench(nx: &[usize], hfac: f64, dir: &Path) -> Result<(), DriverError> {
+/// `sphdem bench taylor_green`: error, speed and memory per particle over the resolutions `nx`
+/// in `dim` dimensions (3: the vortex extruded along z, [`decay_3d`]).
+fn bench(nx: &[usize], hfac: f64, dim: u8, dir: &Path) -> Result<(), DriverError> {
     make_dir(dir)?;
-    let csv_path = dir.join("bench_taylor_green.csv");
+    let stem = if dim == 3 {
+        "bench_taylor_green_3d"
+    } else {
+        "bench_taylor_green"
+    };
+    let csv_path = dir.join(format!("{stem}.csv"));
     let mut csv = csv::Writer::from_path(&csv_path).map_err(|e| io_err(&csv_path, e))?;
     let header = [
         "nx",
@@ -516,7 +530,11 @@ fn bench(nx: &[usize], hfac: f64, dir: &Path) -> Result<(), DriverError> {
             ..Default::default()
         };
         // at every output time, so the worst error is the one `validate` reads from the outputs
-        let d = decay(&case, case.outstep as usize)?;
+        let d = if dim == 3 {
+            decay_3d(&case, case.outstep as usize)?
+        } else {
+            decay(&case, case.outstep as usize)?
+        };
         let last = d.time.len() - 1;
         let worst = (1..d.time.len())
             .map(|i| d.max_v_error(i).abs())
@@ -577,15 +595,22 @@ fn bench(nx: &[usize], hfac: f64, dir: &Path) -> Result<(), DriverError> {
     }
     if let Some(b) = per_particle {
         println!(
-            "memory: {b:.0} bytes per particle (2D; the peak resident memory's growth between \
-             the two largest runs, outputs included): 24 GB hold about {:.1e} particles",
+            "memory: {b:.0} bytes per particle ({dim}D; the peak resident memory's growth between \
+             the two largest runs, outputs included; a Particle is {} bytes): 24 GB hold about \
+             {:.1e} particles",
+            if dim == 3 {
+                std::mem::size_of::<sphdem_core::particle::Particle<glam::DVec3>>()
+            } else {
+                std::mem::size_of::<sphdem_core::particle::Particle<glam::DVec2>>()
+            },
             24e9 / b
         );
     }
-    let png = dir.join("bench_taylor_green.png");
+    let png = dir.join(format!("{stem}.png"));
+    let shape = if dim == 3 { ", 3D (extruded)" } else { "" };
     let title =
         format!(
-        "Taylor–Green vortex, Re = 100, t = 2, h = {hfac} Δx: error against run time ({} thread{})",
+        "Taylor–Green vortex{shape}, Re = 100, t = 2, h = {hfac} Δx: error against run time ({} thread{})",
         rayon::current_num_threads(),
         if rayon::current_num_threads() == 1 { "" } else { "s" }
     );
@@ -777,7 +802,14 @@ fn main() {
             re,
             periodic,
             block: planes,
+            maxtime,
         } => match case {
+            _ if maxtime.is_some() && !matches!(case, CaseName::LidDrivenCavity) => {
+                Err(DriverError::Usage(format!(
+                    "validate --maxtime is for lid_driven_cavity; {} runs to its own end time",
+                    case.name()
+                )))
+            }
             CaseName::RayleighTaylor => {
                 let defaults = rayleigh_taylor::Case::default();
                 let c = rayleigh_taylor::Case {
@@ -815,6 +847,7 @@ fn main() {
             CaseName::LidDrivenCavity => cavity::validate_cavity(
                 nx.unwrap_or(lid_driven_cavity::custom_constants::NX),
                 re.unwrap_or(lid_driven_cavity::custom_constants::REYNOLDS_NUMBER),
+                maxtime.unwrap_or(lid_driven_cavity::custom_constants::MAXTIME),
                 &dir.join("lid_driven_cavity"),
                 bound.unwrap_or(0.03),
             ),
@@ -862,12 +895,18 @@ fn main() {
             hfac,
             dir,
             maxtime,
+            dim,
             ..
         } => match case {
             _ if nx.len() > 1 => Err(DriverError::Usage(format!(
                 "bench --options runs one resolution, not {} (give one --nx)",
                 nx.len()
             ))),
+            _ if *dim != 2 => Err(DriverError::Usage(
+                "bench --options runs the 2D cases; --dim 3 is for `bench taylor_green` without \
+                 --options"
+                    .into(),
+            )),
             CaseName::TaylorGreen => {
                 let defaults = Case::default();
                 let case = Case {
@@ -903,13 +942,17 @@ fn main() {
             dir,
             maxtime,
             layers,
+            dim,
             ..
         } => match case {
             CaseName::DemSettling => {
                 dem::bench_settling(maxtime.unwrap_or(0.02), *layers, &dir.join("dem_settling"))
             }
-            CaseName::TaylorGreen if nx.is_empty() => bench(&[25, 50, 100, 200], *hfac, dir),
-            CaseName::TaylorGreen => bench(nx, *hfac, dir),
+            CaseName::TaylorGreen if nx.is_empty() && *dim == 3 => {
+                bench(&[12, 16, 24], *hfac, 3, dir)
+            }
+            CaseName::TaylorGreen if nx.is_empty() => bench(&[25, 50, 100, 200], *hfac, 2, dir),
+            CaseName::TaylorGreen => bench(nx, *hfac, *dim, dir),
             CaseName::Poiseuille
             | CaseName::DemBounce
             | CaseName::DemImpacts

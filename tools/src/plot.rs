@@ -237,6 +237,15 @@ pub enum Axis {
 }
 
 impl Axis {
+    /// A tick value as its label shows it: on a linear axis, a tick within round-off of zero
+    /// (plotters places ticks at lower + k·step) is zero, not "−5.551×10⁻¹⁷".
+    pub fn tick(self, v: f64) -> f64 {
+        match self {
+            Axis::Linear(lo, hi) if v.abs() <= 1e-9 * (hi - lo).abs() => 0.0,
+            _ => v,
+        }
+    }
+
     /// A linear axis holding `values` with 5 % room on each side.
     pub fn linear_around(values: impl IntoIterator<Item = f64>) -> Axis {
         let (lo, hi) = extent(values);
@@ -381,8 +390,8 @@ impl LineChart {
             .x_desc(self.x_label.as_str())
             .y_desc(self.y_label.as_str())
             .x_labels(self.x_ticks)
-            .x_label_formatter(&|v| number(*v))
-            .y_label_formatter(&|v| number(*v))
+            .x_label_formatter(&|v| number(self.x.tick(*v)))
+            .y_label_formatter(&|v| number(self.y.tick(*v)))
             .label_style(text(16))
             .axis_desc_style(text(19))
             .light_line_style(WHITE)
@@ -659,6 +668,14 @@ pub mod tests {
         assert_eq!(number(2e-4), "2×10⁻⁴");
         assert_eq!(number(1e6), "10⁶");
         assert_eq!(number(0.0), "0");
+    }
+
+    #[test]
+    fn a_tick_at_round_off_from_zero_is_zero_on_a_linear_axis() {
+        let axis = Axis::Linear(-0.52, 1.0);
+        assert_eq!(number(axis.tick(-5.551115123125783e-17)), "0");
+        assert_eq!(number(axis.tick(0.2)), "0.2");
+        assert_eq!(Axis::Log(1e-20, 1.0).tick(1e-18), 1e-18);
     }
 
     #[test]

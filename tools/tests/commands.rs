@@ -137,6 +137,22 @@ fn dem_bounce_draws_its_apexes() {
 }
 
 #[test]
+fn options_a_case_cannot_use_are_refused_clearly() {
+    let err = one_line_error(&sphdem(&["validate", "taylor_green", "--maxtime", "3"]));
+    assert!(err.contains("--maxtime is for lid_driven_cavity"), "{err}");
+    let err = one_line_error(&sphdem(&[
+        "bench",
+        "taylor_green",
+        "--options",
+        "--dim",
+        "3",
+    ]));
+    assert!(err.contains("--dim 3 is for `bench taylor_green`"), "{err}");
+    let err = one_line_error(&sphdem(&["bench", "taylor_green", "--dim", "4"]));
+    assert!(err.contains("invalid value '4'"), "{err}");
+}
+
+#[test]
 fn bench_options_writes_a_row_of_finite_numbers_per_combination() {
     let dir = scratch("options");
     let out = sphdem(&[

@@ -275,24 +275,68 @@ pub fn decay(case: &Case, samples: usize) -> Result<Decay, sphdem_core::error::S
     decay_with::<TaylorGreen>(case, samples)
 }
 
-/// Run `case` in memory with scheme `S` up to `case.maxtime`, sampling `samples` times after
-/// t = 0. A run that needs 100 times the steps its first timestep implies is stopped as a
-/// blow-up.
+/// Run `case` in memory with scheme `S` (this project's 2D vortex): [`decay_of`].
 pub fn decay_with<S: Scheme<V = Vect>>(
     case: &Case,
     samples: usize,
 ) -> Result<Decay, sphdem_core::error::SimError> {
+    decay_of::<S>(case, initial_particles(case), params(case), samples)
+}
+
+/// The 2D vortex extruded along z in the unit cube, NX³ particles, run in memory with this
+/// project's kernel and options in three dimensions ([`TaylorGreen3d`]): the flow does not vary
+/// along z, so it is the same exact solution of the 3D equations and max|v| decays as
+/// e^{−8π²νt}. It measures the 3D fluid's memory and speed (`sphdem bench taylor_green --dim 3`).
+pub fn decay_3d(case: &Case, samples: usize) -> Result<Decay, sphdem_core::error::SimError> {
+    let mut p = params(case);
+    p.ndim = 3;
+    p.rmax[2] = RMAX[0] - RMIN[0];
+    p.periodic[2] = true;
+    let dx = p.psep;
+    let plane = initial_particles(case);
+    let mut ps = Vec::with_capacity(plane.len() * case.nx);
+    for k in 0..case.nx {
+        let z = (k as f64 + 0.5) * dx;
+        ps.extend(plane.iter().map(|q| {
+            Particle::sph(
+                (k * plane.len()) as u64 + q.tag,
+                glam::DVec3::new(q.r.x, q.r.y, z),
+                glam::DVec3::new(q.v.x, q.v.y, 0.0),
+                DENS,
+                dx * dx * dx * DENS,
+                q.h,
+            )
+        }));
+    }
+    decay_of::<TaylorGreen3d>(case, ps, p, samples)
+}
+
+/// This project's scheme in three dimensions: the same kernel, viscosity and options.
+pub struct TaylorGreen3d;
+
+impl Scheme for TaylorGreen3d {
+    type V = glam::DVec3;
+    type Kernel = <TaylorGreen as Scheme>::Kernel;
+    type Viscosity = <TaylorGreen as Scheme>::Viscosity;
+    const ANTICLUMPING: bool = TaylorGreen::ANTICLUMPING;
+    const PARTICLE_SHIFTING: bool = TaylorGreen::PARTICLE_SHIFTING;
+    const VAR_H: bool = TaylorGreen::VAR_H;
+}
+
+/// Run `particles` with `params` in memory with scheme `S` up to `case.maxtime`, sampling
+/// `samples` times after t = 0. A run that needs 100 times the steps its first timestep implies
+/// is stopped as a blow-up.
+pub fn decay_of<S: Scheme>(
+    case: &Case,
+    particles: Vec<Particle<S::V>>,
+    p: Params,
+    samples: usize,
+) -> Result<Decay, sphdem_core::error::SimError> {
     use sphdem_core::diagnostics::summarise;
     use sphdem_core::prelude::{NoHooks, SerialHalo, Simulation};
-    let p = params(case);
     let nu = p.viscosity;
-    let halo = SerialHalo::new(p.boundaries::<Vect>());
-    let mut sim = Simulation::<S>::new(
-        initial_particles(case),
-        p,
-        Globals::default(),
-        Box::new(halo),
-    )?;
+    let halo = SerialHalo::new(p.boundaries::<S::V>());
+    let mut sim = Simulation::<S>::new(particles, p, Globals::default(), Box::new(halo))?;
     let mut out = Decay {
         particles: sim.data.locals().len(),
         ..Default::default()
