@@ -179,7 +179,16 @@ impl<S: Scheme> Simulation<S> {
         }
         let support = <S::Kernel as KernelShape>::SUPPORT;
         if let Some(BoundaryForce::Normal(normal)) = S::REPULSIVE_WALLS {
+            if S::VAR_H {
+                return Err(SimError::Config(
+                    "VAR_H does not work with the seed's boundary force (BoundaryForce::Normal \
+                     needs support·h to reach 2 PSEP at all times, and VAR_H shrinks h where the \
+                     fluid compresses); turn one of them off in the project's Scheme"
+                        .into(),
+                ));
+            }
             normal.check_reach(&particles, params.psep, support)?;
+            normal.check_normals(&particles)?;
         }
         let visc = ViscConsts::new::<S::Kernel, S::V>(params.viscosity, params.spsound)
             .with_alpha_artificial(S::ALPHA_ARTIFICIAL);

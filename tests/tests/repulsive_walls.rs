@@ -216,3 +216,37 @@ fn the_seeds_force_needs_a_kernel_that_reaches_it() {
         "{err}"
     );
 }
+
+#[test]
+fn the_seeds_force_refuses_walls_without_normals() {
+    let sites = boundary_box(DVec2::ZERO, DVec2::new(WIDTH, 0.2), DX, &[false; 4]).unwrap();
+    let mut particles = vec![Particle::sph(
+        1,
+        DVec2::splat(0.1),
+        DVec2::ZERO,
+        1000.0,
+        0.1,
+        2.0 * DX,
+    )];
+    let mut walls = boundary_particles(&sites, 1000.0, DX, 2.0 * DX, 2);
+    // as a restart from before normals were stored reads them
+    walls[3].normal = DVec2::ZERO;
+    let tag = walls[3].tag;
+    particles.extend(walls);
+    let mut params = Params::periodic_box(2, 20, 2.0);
+    params.rmin = [-0.05, -0.05, 0.0];
+    params.rmax = [WIDTH + 0.05, 0.25, 0.0];
+    params.periodic = [false; 3];
+    params.walls = [true; 6];
+    params.psep = DX;
+    let halo = SerialHalo::new(params.boundaries::<DVec2>());
+    let err = Simulation::<SeedTank>::new(particles, params, Globals::default(), Box::new(halo))
+        .err()
+        .expect("a wall particle without a normal")
+        .to_string();
+    assert!(
+        err.contains(&format!("boundary particle {tag} has no unit wall normal"))
+            && !err.contains('\n'),
+        "{err}"
+    );
+}

@@ -125,6 +125,25 @@ impl NormalRepulsion {
         psep * (4.0 + (ndim as f64 - 1.0) * self.bfac * self.bfac).sqrt()
     }
 
+    /// Check that every boundary particle has a unit wall normal (the force pushes along it; a
+    /// zero normal, as in walls made without one or a restart from before normals were stored,
+    /// would push nothing); the error names the particle and the fix.
+    pub fn check_normals<V: Vector>(&self, particles: &[Particle<V>]) -> Result<(), SimError> {
+        match particles
+            .iter()
+            .find(|p| p.iam == Kind::Boundary && (p.normal.norm() - 1.0).abs() > 1e-6)
+        {
+            None => Ok(()),
+            Some(p) => Err(SimError::Config(format!(
+                "boundary particle {} has no unit wall normal (|n| = {:.3e}), along which the \
+                 seed's boundary force pushes: make the walls with boundary_box, boundary_line or \
+                 boundary_particles (which set it), or re-run setup if the restart predates normals",
+                p.tag,
+                p.normal.norm()
+            ))),
+        }
+    }
+
     /// Check that every fluid particle's kernel support `support`·h reaches as far as the force
     /// ([`NormalRepulsion::reach`]), so that its neighbour lists hold every boundary particle
     /// that pushes it; the error names the particle, the values and the fix.

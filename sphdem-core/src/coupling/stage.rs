@@ -39,7 +39,7 @@ use super::separate_drags::{moving, separate_drags, Moving};
 use crate::cross::CrossLists;
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
-use crate::dem::particle_walls::WallParticle;
+use crate::dem::particle_walls::{ParticleWalls, WallParticle};
 use crate::dem::scheme::DemScheme;
 use crate::dem::simulation::{block_acceleration, DemSimulation};
 use crate::error::SimError;
@@ -142,9 +142,11 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
                 )))
             }
         };
-        // the grains' wall surface needs the fluid's wall particles within H_max + 3s of the
-        // sub-domain (`ParticleWalls::new`)
-        let margin = spacing.map_or(reach, |s| reach.max(dem.particle_wall_reach() + 5.0 * s));
+        // the grains' wall surface needs the fluid's wall particles within
+        // `ParticleWalls::wall_pad` of the sub-domain
+        let margin = spacing.map_or(reach, |s| {
+            reach.max(ParticleWalls::wall_pad(dem.particle_wall_reach(), s))
+        });
         fluid.set_ghost_margin(margin);
         fluid.rebuild()?;
         let walls_made = match spacing {

@@ -132,8 +132,10 @@ fn order(p: &WallParticle) -> (u64, [u64; 3]) {
 /// The wall surface the grains of this rank see, reconstructed from the wall particles.
 #[derive(Clone, Debug, Default)]
 pub struct ParticleWalls {
+    /// The wall spacing s.
     spacing: f64,
-    /// The largest kernel radius H a grain may use: the cell size of the grid.
+    /// The largest kernel radius H a grain may use; the grid's cells are 2·H_max wide, so the
+    /// lists of radius H_max + margin (margin at most H_max) see every point they need.
     reach: f64,
     grid: CellGrid<DVec3>,
     /// The surface points (the grid's entries index them).
@@ -141,12 +143,20 @@ pub struct ParticleWalls {
 }
 
 impl ParticleWalls {
+    /// How far beyond a box the wall particles given to [`ParticleWalls::new`] must reach for
+    /// grains whose law reaches `reach` over a wall, at wall spacing `spacing`: the surface
+    /// points it keeps (within 2·H_max + s, H_max = ρ_max + 2s) and their neighbours within the
+    /// normals' stencil 2s.
+    pub fn wall_pad(reach: f64, spacing: f64) -> f64 {
+        2.0 * (reach + 2.0 * spacing) + 3.0 * spacing
+    }
+
     /// The surface of the wall particles `walls` of lattice spacing `spacing`, for grains whose
     /// law reaches at most `reach` = ρ_max above a wall, in the box [`lower`, `upper`] (this
-    /// rank's sub-domain): the surface points within H_max + s of it are kept, H_max = ρ_max + 2s
-    /// (s more for grains that have moved out of the box since the last rebuild). `walls` must
-    /// hold every wall particle within H_max + 3s of the box (the normals need the neighbours of
-    /// each point kept). Refused: a spacing that is not a positive number.
+    /// rank's sub-domain): the surface points within 2·H_max + s of it are kept, H_max = ρ_max +
+    /// 2s (a list of radius H_max plus a margin of at most H_max from a grain in the box, and s
+    /// more). `walls` must hold every wall particle within [`ParticleWalls::wall_pad`] of the
+    /// box. Refused: a spacing that is not a positive number.
     pub fn new(
         walls: &[WallParticle],
         spacing: f64,
@@ -161,7 +171,7 @@ impl ParticleWalls {
             )));
         }
         let h_max = reach + 2.0 * spacing;
-        let (stencil, pad) = (2.0 * spacing, h_max + spacing);
+        let (stencil, pad) = (2.0 * spacing, 2.0 * h_max + spacing);
         let keep = |r: DVec3, pad: f64| {
             (r.cmpge(lower - DVec3::splat(pad)) & r.cmple(upper + DVec3::splat(pad))).all()
         };
@@ -204,7 +214,11 @@ impl ParticleWalls {
             })
             .collect();
         let mut grid = CellGrid::default();
-        grid.reshape(lower - DVec3::splat(pad), upper + DVec3::splat(pad), h_max);
+        grid.reshape(
+            lower - DVec3::splat(pad),
+            upper + DVec3::splat(pad),
+            2.0 * h_max,
+        );
         grid.fill(points.len(), |i| (points[i].r, 0.0));
         Ok(ParticleWalls {
             spacing,
@@ -219,14 +233,10 @@ impl ParticleWalls {
         self.surface.len()
     }
 
-    /// The wall spacing s.
-    pub fn spacing(&self) -> f64 {
-        self.spacing
-    }
-
     /// Fill `lists` with the surface points within H_max + `margin` of each of `n` points
     /// (`point(i)`), in the grid's order: the candidates of [`ParticleWalls::touch_among`] while
-    /// no point has moved more than `margin`.
+    /// no point has moved more than `margin`. The margin (the grains' Verlet skin, 0.2 of their
+    /// reach) is at most H_max, which the grid's cells of 2·H_max cover.
     pub fn list(
         &self,
         lists: &mut VerletLists,
@@ -234,6 +244,11 @@ impl ParticleWalls {
         point: impl Fn(usize) -> DVec3 + Sync,
         margin: f64,
     ) {
+        assert!(
+            margin <= self.reach,
+            "a wall list margin {margin} beyond H_max {} (the grid's cells are 2·H_max)",
+            self.reach
+        );
         lists.build_cross(&self.grid, n, point, self.reach + margin);
     }
 

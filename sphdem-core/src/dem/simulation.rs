@@ -385,8 +385,8 @@ impl<S: DemScheme> DemSimulation<S> {
         walls: &[WallParticle],
         spacing: f64,
     ) -> Result<(), SimError> {
-        // the walls `ParticleWalls::new` needs: within H_max + 3s of the box
-        let pad = self.particle_wall_reach() + 5.0 * spacing;
+        // the walls `ParticleWalls::new` needs
+        let pad = ParticleWalls::wall_pad(self.particle_wall_reach(), spacing);
         let periodic = |d: usize| self.params.periodic[d];
         let (rmin, rmax) = (self.params.rmin, self.params.rmax);
         let mut all: Vec<WallParticle> = walls
