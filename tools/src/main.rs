@@ -194,8 +194,8 @@ enum Command {
         /// Directory for the CSV and the plot
         #[arg(long, default_value = "bench")]
         dir: PathBuf,
-        /// End time of the run (dem_settling: default 0.02 s, 4 000 steps; with --options,
-        /// taylor_green: 2, lid_driven_cavity: 20)
+        /// End time of the runs (dem_settling: default 0.02 s, 4 000 steps; taylor_green: 2;
+        /// with --options, lid_driven_cavity: 20)
         #[arg(long)]
         maxtime: Option<f64>,
         /// Lattice layers (dem_settling: 36 gives 28 224 grains)
@@ -485,8 +485,8 @@ fn order(nx: &[usize], err: &[f64]) -> f64 {
 }
 
 /// `sphdem bench taylor_green`: error, speed and memory per particle over the resolutions `nx`
-/// in `dim` dimensions (3: the vortex extruded along z, [`decay_3d`]).
-fn bench(nx: &[usize], hfac: f64, dim: u8, dir: &Path) -> Result<(), DriverError> {
+/// in `dim` dimensions (3: the vortex extruded along z, [`decay_3d`]), each run to `maxtime`.
+fn bench(nx: &[usize], hfac: f64, dim: u8, maxtime: f64, dir: &Path) -> Result<(), DriverError> {
     make_dir(dir)?;
     let stem = if dim == 3 {
         "bench_taylor_green_3d"
@@ -514,7 +514,7 @@ fn bench(nx: &[usize], hfac: f64, dim: u8, dir: &Path) -> Result<(), DriverError
         "steps",
         "time [s]",
         "part-steps/s",
-        "err(t=2)",
+        format!("err(t={maxtime})"),
         "max|err|",
         "KE err",
         "B/particle"
@@ -527,6 +527,7 @@ fn bench(nx: &[usize], hfac: f64, dim: u8, dir: &Path) -> Result<(), DriverError
         let case = Case {
             nx: n,
             hfac,
+            maxtime,
             ..Default::default()
         };
         // at every output time, so the worst error is the one `validate` reads from the outputs
@@ -610,7 +611,7 @@ fn bench(nx: &[usize], hfac: f64, dim: u8, dir: &Path) -> Result<(), DriverError
     let shape = if dim == 3 { ", 3D (extruded)" } else { "" };
     let title =
         format!(
-        "Taylor–Green vortex{shape}, Re = 100, t = 2, h = {hfac} Δx: error against run time ({} thread{})",
+        "Taylor–Green vortex{shape}, Re = 100, t = {maxtime}, h = {hfac} Δx: error against run time ({} thread{})",
         rayon::current_num_threads(),
         if rayon::current_num_threads() == 1 { "" } else { "s" }
     );
@@ -948,11 +949,19 @@ fn main() {
             CaseName::DemSettling => {
                 dem::bench_settling(maxtime.unwrap_or(0.02), *layers, &dir.join("dem_settling"))
             }
-            CaseName::TaylorGreen if nx.is_empty() && *dim == 3 => {
-                bench(&[12, 16, 24], *hfac, 3, dir)
+            _ if *dim != 2 && !matches!(case, CaseName::TaylorGreen) => Err(DriverError::Usage(
+                format!("bench --dim is for taylor_green, not {}", case.name()),
+            )),
+            CaseName::TaylorGreen => {
+                let defaults: &[usize] = if *dim == 3 {
+                    &[12, 16, 24]
+                } else {
+                    &[25, 50, 100, 200]
+                };
+                let nx = if nx.is_empty() { defaults } else { nx };
+                let t = maxtime.unwrap_or(taylor_green::custom_constants::MAXTIME);
+                bench(nx, *hfac, *dim, t, dir)
             }
-            CaseName::TaylorGreen if nx.is_empty() => bench(&[25, 50, 100, 200], *hfac, 2, dir),
-            CaseName::TaylorGreen => bench(nx, *hfac, *dim, dir),
             CaseName::Poiseuille
             | CaseName::DemBounce
             | CaseName::DemImpacts

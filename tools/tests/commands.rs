@@ -148,6 +148,8 @@ fn options_a_case_cannot_use_are_refused_clearly() {
         "3",
     ]));
     assert!(err.contains("--dim 3 is for `bench taylor_green`"), "{err}");
+    let err = one_line_error(&sphdem(&["bench", "dem_settling", "--dim", "3"]));
+    assert!(err.contains("bench --dim is for taylor_green"), "{err}");
     let err = one_line_error(&sphdem(&["bench", "taylor_green", "--dim", "4"]));
     assert!(err.contains("invalid value '4'"), "{err}");
 }
