@@ -946,12 +946,12 @@ fn main() {
             dim,
             ..
         } => match case {
-            CaseName::DemSettling => {
-                dem::bench_settling(maxtime.unwrap_or(0.02), *layers, &dir.join("dem_settling"))
-            }
             _ if *dim != 2 && !matches!(case, CaseName::TaylorGreen) => Err(DriverError::Usage(
                 format!("bench --dim is for taylor_green, not {}", case.name()),
             )),
+            CaseName::DemSettling => {
+                dem::bench_settling(maxtime.unwrap_or(0.02), *layers, &dir.join("dem_settling"))
+            }
             CaseName::TaylorGreen => {
                 let defaults: &[usize] = if *dim == 3 {
                     &[12, 16, 24]
