@@ -188,29 +188,39 @@ fn water_settles_on_the_seeds_normal_force_walls() {
     assert_settled(&settle::<SeedTank>(walls), 0.5);
 }
 
-#[test]
-fn the_seeds_force_needs_a_kernel_that_reaches_it() {
+/// The error of building a [`SeedTank`] with one fluid particle at (0.1, 0.1) of smoothing
+/// length `hfac`·DX inside a box of the seed's walls, after `edit` changed the walls.
+fn seed_tank_error(hfac: f64, edit: impl FnOnce(&mut [Particle<DVec2>])) -> String {
     let sites = boundary_box(DVec2::ZERO, DVec2::new(WIDTH, 0.2), DX, &[false; 4]).unwrap();
+    let h = hfac * DX;
     let mut particles = vec![Particle::sph(
         1,
         DVec2::splat(0.1),
         DVec2::ZERO,
         1000.0,
         0.1,
-        DX,
+        h,
     )];
-    particles.extend(boundary_particles(&sites, 1000.0, DX, DX, 2));
-    let mut params = Params::periodic_box(2, 20, 1.0);
+    let mut walls = boundary_particles(&sites, 1000.0, DX, h, 2);
+    edit(&mut walls);
+    particles.extend(walls);
+    let mut params = Params::periodic_box(2, 20, hfac);
     params.rmin = [-0.05, -0.05, 0.0];
     params.rmax = [WIDTH + 0.05, 0.25, 0.0];
     params.periodic = [false; 3];
     params.walls = [true; 6];
     params.psep = DX;
     let halo = SerialHalo::new(params.boundaries::<DVec2>());
-    let err = Simulation::<SeedTank>::new(particles, params, Globals::default(), Box::new(halo))
+    Simulation::<SeedTank>::new(particles, params, Globals::default(), Box::new(halo))
         .err()
-        .expect("h = PSEP cannot reach 2.24 PSEP")
-        .to_string();
+        .expect("a scene the seed's force cannot run")
+        .to_string()
+}
+
+#[test]
+fn the_seeds_force_needs_a_kernel_that_reaches_it() {
+    // h = PSEP cannot reach 2.24 PSEP
+    let err = seed_tank_error(1.0, |_| {});
     assert!(
         err.contains("raise HFAC to at least 1.118") && err.contains("particle 1"),
         "{err}"
@@ -219,31 +229,12 @@ fn the_seeds_force_needs_a_kernel_that_reaches_it() {
 
 #[test]
 fn the_seeds_force_refuses_walls_without_normals() {
-    let sites = boundary_box(DVec2::ZERO, DVec2::new(WIDTH, 0.2), DX, &[false; 4]).unwrap();
-    let mut particles = vec![Particle::sph(
-        1,
-        DVec2::splat(0.1),
-        DVec2::ZERO,
-        1000.0,
-        0.1,
-        2.0 * DX,
-    )];
-    let mut walls = boundary_particles(&sites, 1000.0, DX, 2.0 * DX, 2);
     // as a restart from before normals were stored reads them
-    walls[3].normal = DVec2::ZERO;
-    let tag = walls[3].tag;
-    particles.extend(walls);
-    let mut params = Params::periodic_box(2, 20, 2.0);
-    params.rmin = [-0.05, -0.05, 0.0];
-    params.rmax = [WIDTH + 0.05, 0.25, 0.0];
-    params.periodic = [false; 3];
-    params.walls = [true; 6];
-    params.psep = DX;
-    let halo = SerialHalo::new(params.boundaries::<DVec2>());
-    let err = Simulation::<SeedTank>::new(particles, params, Globals::default(), Box::new(halo))
-        .err()
-        .expect("a wall particle without a normal")
-        .to_string();
+    let mut tag = 0;
+    let err = seed_tank_error(2.0, |walls| {
+        walls[3].normal = DVec2::ZERO;
+        tag = walls[3].tag;
+    });
     assert!(
         err.contains(&format!("boundary particle {tag} has no unit wall normal"))
             && !err.contains('\n'),
