@@ -39,12 +39,13 @@ const TOP: f64 = 3.0 * DX;
 /// The coupling of the scene with the grains' scheme `G`.
 type Coupled<G> = Coupling<Scene<G, DiFelice>>;
 
-/// A periodic cube of water on an 8³ lattice whose three lowest layers are wall particles, and a
-/// grain 0.3 mm above the plate, released at once; `spacing` is the coupling's `wall_spacing`,
-/// `walls` the grains' declared walls.
+/// A periodic cube of water on an 8³ lattice whose `layers` lowest layers are wall particles,
+/// and a grain 0.3 mm above the plate, released at once; `spacing` is the coupling's
+/// `wall_spacing`, `walls` the grains' declared walls.
 fn scene<G: DemScheme<Law = Linear>>(
     spacing: Option<f64>,
     walls: Vec<Wall>,
+    layers: usize,
 ) -> (Simulation<Column>, Result<Coupled<G>, SimError>) {
     let mut params = Params::periodic_box(3, N, 1.5);
     params.rmax = [L; 3];
@@ -65,7 +66,7 @@ fn scene<G: DemScheme<Law = Linear>>(
                 m,
                 1.5 * DX,
             );
-            let iam = if r.z < 3.0 {
+            let iam = if r.z < layers as f64 {
                 Kind::SphBoundary
             } else {
                 Kind::Sph
@@ -108,7 +109,7 @@ fn scene<G: DemScheme<Law = Linear>>(
 
 /// Step the scene for 0.1 s: the grain's height at each step.
 fn settle<G: DemScheme<Law = Linear>>(walls: Vec<Wall>) -> Vec<f64> {
-    let (mut sim, c) = scene::<G>(Some(DX), walls);
+    let (mut sim, c) = scene::<G>(Some(DX), walls, 3);
     let mut c = c.unwrap();
     let mut heights = Vec::new();
     while sim.data.globals.time < 0.1 {
@@ -157,17 +158,34 @@ fn with_custom_wall_contacts_the_grain_sinks_into_the_plate() {
     assert!(last < TOP - 2.0 * DEM_RADIUS, "{last}");
 }
 
-#[test]
-fn wall_particles_without_their_spacing_are_refused() {
-    let msg = match scene::<Grain>(None, vec![]).1 {
+/// The error of a coupling that must be refused.
+fn refusal<G: DemScheme<Law = Linear>>(c: Result<Coupled<G>, SimError>) -> String {
+    match c {
         Err(e) => e.to_string(),
         Ok(_) => panic!("accepted"),
-    };
+    }
+}
+
+#[test]
+fn wall_particles_without_their_spacing_are_refused() {
+    let msg = refusal(scene::<Grain>(None, vec![], 3).1);
     assert!(
         msg.contains("192 wall particles") && msg.contains("wall_spacing"),
         "{msg}"
     );
     assert!(!msg.contains('\n'));
     // the custom contacts need none
-    assert!(scene::<Custom>(None, vec![]).1.is_ok());
+    assert!(scene::<Custom>(None, vec![], 3).1.is_ok());
+}
+
+#[test]
+fn a_single_layer_of_wall_particles_is_refused() {
+    // one layer across the periodic box: no particle has a free side, the grain would fall
+    // through
+    let msg = refusal(scene::<Grain>(Some(DX), vec![], 1).1);
+    assert!(
+        msg.contains("none of the 64 wall particles") && msg.contains("two layers"),
+        "{msg}"
+    );
+    assert!(!msg.contains('\n'));
 }

@@ -152,6 +152,7 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
         let walls_made = match spacing {
             Some(s) => {
                 dem.load_wall_particles(&fluid_walls(fluid), s)?;
+                dem.refuse_hidden_walls(count[0] as usize)?;
                 dem.start()?;
                 Some((fluid.rebuilds(), moving))
             }

@@ -414,15 +414,7 @@ impl<S: DemScheme> DemSimulation<S> {
             all.extend(images);
         }
         self.load_wall_particles(&all, spacing)?;
-        let mut surface = [self.particle_walls().map_or(0, |w| w.surface_points()) as f64];
-        self.data.halo().sum_all(&mut surface);
-        if !walls.is_empty() && surface[0] == 0.0 {
-            return Err(SimError::Config(format!(
-                "none of the {} wall particles has a free side, so the grains would not see them: \
-                 lay a wall out in at least two layers (the generators' `layers`)",
-                walls.len()
-            )));
-        }
+        self.refuse_hidden_walls(walls.len())?;
         self.start()
     }
 
@@ -436,6 +428,21 @@ impl<S: DemScheme> DemSimulation<S> {
         let reach = self.particle_wall_reach();
         let (lower, upper) = self.data.halo().sub_domain();
         self.particle_walls = Some(ParticleWalls::new(walls, spacing, reach, lower, upper)?);
+        Ok(())
+    }
+
+    /// Refuse, on every rank together, `walls` > 0 wall particles (the same number on every
+    /// rank) of which none has a free side on any rank (a single layer without edges): the
+    /// grains would not see them.
+    pub(crate) fn refuse_hidden_walls(&self, walls: usize) -> Result<(), SimError> {
+        let mut surface = [self.particle_walls().map_or(0, |w| w.surface_points()) as f64];
+        self.data.halo().sum_all(&mut surface);
+        if walls > 0 && surface[0] == 0.0 {
+            return Err(SimError::Config(format!(
+                "none of the {walls} wall particles has a free side, so the grains would not see \
+                 them: lay a wall out in at least two layers (the generators' `layers`)"
+            )));
+        }
         Ok(())
     }
 
