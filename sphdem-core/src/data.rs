@@ -313,15 +313,23 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
     }
 
     /// The neighbours of entry `i` (a local particle) of `packed`, an array with one entry per
-    /// particle in the order of [`ParticleData::all`] (e.g. filled by [`ParticleData::pack`]): for
-    /// sweeps that write their own arrays rather than an output per particle.
+    /// particle in the order of [`ParticleData::all`] (e.g. filled by [`ParticleData::pack`]),
+    /// among its candidates in `lists` (the Verlet lists, or near lists built from them over
+    /// `packed`): for sweeps that write their own arrays rather than an output per particle.
     #[inline(always)]
     pub fn packed_neighbours<'a, Q: Located<V>>(
         &'a self,
+        lists: &'a VerletLists,
         packed: &'a [Q],
         i: usize,
     ) -> Neighbours<'a, Q, V> {
-        self.neighbours_in(&self.lists, packed, i)
+        self.neighbours_in(lists, packed, i)
+    }
+
+    /// The kernel support radius in units of the reach length h: a pair are neighbours within
+    /// support·max(h_a, h_b).
+    pub fn support(&self) -> f64 {
+        self.support
     }
 
     /// Refresh the ghost entries of `states` (one ghost state per particle, in the order of

@@ -8,8 +8,8 @@
 //! From the grid, [`VerletLists`] keep for each particle the others within the kernel support plus
 //! a skin, so the lists stay valid while no particle has moved more than half the skin and the
 //! pair loops visit only ~1.5× the true neighbours. From the Verlet lists, [`NearLists`] keep
-//! the candidates within a much thinner skin ([`NEAR_SKIN`]), which the sums run through
-//! unfiltered while [`still_near`] says they hold. The grid knows nothing of SPH.
+//! the candidates within a much thinner skin ([`NEAR_SKIN`] for the SPH sums), which the sums
+//! run through while [`still_near`] says they hold. The grid knows nothing of SPH.
 
 use crate::lanes::{F64x2, Lanes, PairVector, Real};
 use crate::vector::Vector;
@@ -407,9 +407,9 @@ impl<'a, P: Located<V>, V: Vector> Iterator for Neighbours<'a, P, V> {
     }
 }
 
-/// The near lists' skin, a fraction of the support radius: [`NearLists`] hold the candidates
-/// within (1 + NEAR_SKIN)·support·max(h_a, h_b), hence every neighbour as long as no particle
-/// has moved more than NEAR_SKIN·support·h/2 (see [`still_near`]).
+/// The SPH sums' near skin, a fraction of the support radius: their [`NearLists`] hold the
+/// candidates within (1 + NEAR_SKIN)·support·max(h_a, h_b), hence every neighbour as long as no
+/// particle has moved more than NEAR_SKIN·support·h/2 (see [`still_near`]).
 pub const NEAR_SKIN: f64 = 0.05;
 
 impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
@@ -421,14 +421,14 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
         unsafe { self.particles.get_unchecked(j as usize) }
     }
 
-    /// Append to `list` the candidates within (1 + [`NEAR_SKIN`])·support·max(h_a, h_b), in
-    /// candidate order, testing two at a time (two lanes), without a branch. With `EQUAL_H`
-    /// every candidate that can pass has h_b = h_a (see [`equal_smoothing_lengths`]), so h_b is
-    /// not read.
+    /// Append to `list` the candidates within (1 + `skin`)·support·max(h_a, h_b), in candidate
+    /// order, testing two at a time (two lanes), without a branch. With `EQUAL_H` every
+    /// candidate that can pass has h_b = h_a (see [`equal_smoothing_lengths`]), so h_b is not
+    /// read.
     #[inline(always)]
-    fn list_near<const EQUAL_H: bool>(self, list: &mut Vec<u32>) {
+    fn list_near<const EQUAL_H: bool>(self, skin: f64, list: &mut Vec<u32>) {
         let (ra, ha) = (Lanes::splat(self.r), F64x2::splat(self.h));
-        let near2 = F64x2::splat(self.support2 * (1.0 + NEAR_SKIN) * (1.0 + NEAR_SKIN));
+        let near2 = F64x2::splat(self.support2 * (1.0 + skin) * (1.0 + skin));
         let candidates = self.candidates.as_slice();
         append_kept(list, candidates.len(), |slots, kept| {
             in_pairs(candidates, |j, keep| {
@@ -493,19 +493,40 @@ impl<V: Vector> Located<V> for Point<V> {
 }
 
 /// Near lists, a second, thin level of Verlet lists: for each particle, its candidates in the
-/// [`VerletLists`] within (1 + [`NEAR_SKIN`])·support·max(h_a, h_b), in candidate order, and the
-/// points they were built from. About 1.1 candidates per neighbour instead of the Verlet lists'
-/// 1.5, so the pair sums run through them unfiltered ([`Neighbours::candidate_pairs`]) while
-/// they [`hold`](NearLists::hold), and they are rebuilt, from the Verlet lists, when they do not.
-#[derive(Clone, Debug, Default)]
+/// [`VerletLists`] within (1 + skin)·support·max(h_a, h_b), in candidate order, and the points
+/// they were built from. With the SPH sums' skin [`NEAR_SKIN`] (the default), about 1.1
+/// candidates per neighbour instead of the Verlet lists' 1.5, so the pair sums run through them
+/// unfiltered ([`Neighbours::candidate_pairs`]) while they [`hold`](NearLists::hold), and they
+/// are rebuilt, from the Verlet lists, when they do not.
+#[derive(Clone, Debug)]
 pub struct NearLists<V: Vector> {
     lists: VerletLists,
     built_from: Vec<Point<V>>,
     /// The build of the Verlet lists they come from.
     verlet_build: u64,
+    /// The skin, a fraction of the support radius.
+    skin: f64,
+}
+
+impl<V: Vector> Default for NearLists<V> {
+    /// Near lists with the SPH sums' skin, [`NEAR_SKIN`].
+    fn default() -> Self {
+        Self::with_skin(NEAR_SKIN)
+    }
 }
 
 impl<V: Vector> NearLists<V> {
+    /// Empty near lists whose skin is the fraction `skin` of the support radius: a thinner skin
+    /// keeps fewer candidates and is rebuilt more often.
+    pub fn with_skin(skin: f64) -> Self {
+        NearLists {
+            lists: VerletLists::default(),
+            built_from: Vec::new(),
+            verlet_build: 0,
+            skin,
+        }
+    }
+
     /// Build the near lists of the first `n` of `points` from `verlet`, lists over `points`
     /// that hold every neighbour within `support`·max(h_a, h_b) plus the near skin.
     pub fn build<P: Located<V> + Sync>(
@@ -521,9 +542,9 @@ impl<V: Vector> NearLists<V> {
             let (r, h) = (a.position(), a.smoothing_length());
             let neighbours = Neighbours::new(verlet, i, points, r, h, support);
             if equal_h {
-                neighbours.list_near::<true>(list);
+                neighbours.list_near::<true>(self.skin, list);
             } else {
-                neighbours.list_near::<false>(list);
+                neighbours.list_near::<false>(self.skin, list);
             }
         });
         self.verlet_build = verlet.builds;
@@ -545,7 +566,8 @@ impl<V: Vector> NearLists<V> {
         points: &[P],
         support: f64,
     ) -> bool {
-        self.verlet_build == verlet.builds && still_near(&self.built_from, points, support)
+        self.verlet_build == verlet.builds
+            && still_near(&self.built_from, points, support, self.skin)
     }
 
     /// The lists.
@@ -554,32 +576,39 @@ impl<V: Vector> NearLists<V> {
     }
 }
 
-/// Whether near lists built over the points `then` still hold
-/// every neighbour of the points `now`: the same number of points, none of which moved by δ
-/// with δ + `support`·max(0, h_now − h_then) ≥ NEAR_SKIN·`support`·h_then/2 (then no pair came
-/// closer, or into range by a growing h, by more than the near skin, which is at least
-/// NEAR_SKIN·support·(h_a + h_b)/2). With h unchanged that is δ < NEAR_SKIN·support·h/2. Points
-/// at infinity in both (outside the sums) count as unmoved.
-pub fn still_near<P, Q, V>(then: &[P], now: &[Q], support: f64) -> bool
+/// Whether near lists of skin `skin` built over the points `then` still hold every neighbour of
+/// the points `now`: the same number of points, none of which moved by δ with
+/// δ + `support`·max(0, h_now − h_then) ≥ skin·`support`·h_then/2 (then no pair came closer, or
+/// into range by a growing h, by more than the near skin, which is at least
+/// skin·support·(h_a + h_b)/2). With h unchanged that is δ < skin·support·h/2. Points at
+/// infinity in both (outside the sums) count as unmoved.
+pub fn still_near<P, Q, V>(then: &[P], now: &[Q], support: f64, skin: f64) -> bool
 where
     P: Located<V> + Sync,
     Q: Located<V> + Sync,
     V: Vector,
 {
     use rayon::prelude::*;
-    let half_skin = 0.5 * NEAR_SKIN * support;
+    let half_skin = 0.5 * skin * support;
+    let held = |(a, b): (&P, &Q)| {
+        let (h, moved2) = (a.smoothing_length(), (a.position() - b.position()).norm2());
+        let grown = b.smoothing_length() - h;
+        let budget = if grown > 0.0 {
+            half_skin * h - support * grown
+        } else {
+            half_skin * h
+        };
+        // (a point at infinity has a NaN displacement, so only such a point is tested for it)
+        (budget > 0.0 && moved2 < budget * budget)
+            || !(a.position().is_finite() || b.position().is_finite())
+    };
+    // in pieces, each tested in a plain loop: rayon's `all` over single points checks a shared
+    // stop flag at every point, which cost more than the test itself
     then.len() == now.len()
-        && then.par_iter().zip(now).all(|(a, b)| {
-            let (h, moved2) = (a.smoothing_length(), (a.position() - b.position()).norm2());
-            let outside = !(a.position().is_finite() || b.position().is_finite());
-            let grown = b.smoothing_length() - h;
-            let budget = if grown > 0.0 {
-                half_skin * h - support * grown
-            } else {
-                half_skin * h
-            };
-            outside || (budget > 0.0 && moved2 < budget * budget)
-        })
+        && then
+            .par_chunks(PIECE)
+            .zip(now.par_chunks(PIECE))
+            .all(|(a, b)| a.iter().zip(b).all(held))
 }
 
 /// Whether every point with a finite position has the same smoothing length, so that a pair sum

@@ -48,11 +48,12 @@ fn neighbours<'a>(
 
 #[test]
 fn near_lists_are_the_verlet_candidates_within_the_near_skin_in_order() {
-    // one h (the build then skips reading h_b) and scattered h
-    for spread in [0.0, 0.5] {
+    // one h (the build then skips reading h_b) and scattered h; the SPH sums' skin and the
+    // thinner one of the DEM contact sums
+    for (spread, skin) in [(0.0, NEAR_SKIN), (0.5, NEAR_SKIN), (0.5, 0.01)] {
         let (states, lists) = scattered(0.07, spread);
         assert_eq!(equal_smoothing_lengths(&states), spread == 0.0);
-        let mut near = NearLists::default();
+        let mut near = NearLists::with_skin(skin);
         near.build(&lists, &states, states.len(), 2.0);
         let (mut listed, mut longest, mut beyond_support) = (0, 0, 0);
         for (i, a) in states.iter().enumerate() {
@@ -64,12 +65,12 @@ fn near_lists_are_the_verlet_candidates_within_the_near_skin_in_order() {
                 .of(i)
                 .iter()
                 .copied()
-                .filter(|j| within(j, NEAR_SKIN))
+                .filter(|j| within(j, skin))
                 .collect();
             assert_eq!(
                 near.lists().of(i),
                 &expected[..],
-                "spread {spread}, particle {i}"
+                "spread {spread}, skin {skin}, particle {i}"
             );
             listed += expected.len();
             beyond_support += expected.iter().filter(|j| !within(j, 0.0)).count();
@@ -118,35 +119,63 @@ fn candidate_pairs_yield_every_candidate_in_order_and_pad_an_odd_count() {
 fn near_lists_hold_until_a_point_moves_half_the_skin() {
     let (then, _) = scattered(0.04, 0.5);
     let support = 2.0;
-    let moved = |k: usize, by: f64| {
+    let moved_in = |k: usize, by: f64, skin: f64| {
         let mut now = then.clone();
-        now[k].r.y += by * NEAR_SKIN * support * now[k].h;
+        now[k].r.y += by * skin * support * now[k].h;
         now
     };
-    assert!(still_near(&then, &then, support));
-    assert!(still_near(&then, &moved(17, 0.49), support));
-    assert!(!still_near(&then, &moved(17, 0.51), support));
-    assert!(!still_near(&then, &then[1..], support), "a point fewer");
+    let moved = |k: usize, by: f64| moved_in(k, by, NEAR_SKIN);
+    // a thinner skin holds for a shorter move
+    assert!(still_near(&then, &moved_in(17, 0.49, 0.01), support, 0.01));
+    assert!(!still_near(&then, &moved_in(17, 0.51, 0.01), support, 0.01));
+    assert!(still_near(
+        &then,
+        &moved_in(17, 0.51, 0.01),
+        support,
+        NEAR_SKIN
+    ));
+    assert!(still_near(&then, &then, support, NEAR_SKIN));
+    assert!(still_near(&then, &moved(17, 0.49), support, NEAR_SKIN));
+    assert!(!still_near(&then, &moved(17, 0.51), support, NEAR_SKIN));
+    assert!(
+        !still_near(&then, &then[1..], support, NEAR_SKIN),
+        "a point fewer"
+    );
     // an h may grow while displacement + support·growth stays below half the skin, 0.05h here
     let mut wider = then.clone();
     wider[3].h *= 1.02;
-    assert!(still_near(&then, &wider, support), "h grown by 0.02h");
+    assert!(
+        still_near(&then, &wider, support, NEAR_SKIN),
+        "h grown by 0.02h"
+    );
     wider[3].h = then[3].h * 1.03;
-    assert!(!still_near(&then, &wider, support), "h grown by 0.03h");
+    assert!(
+        !still_near(&then, &wider, support, NEAR_SKIN),
+        "h grown by 0.03h"
+    );
     let mut both = moved(17, 0.49);
     both[17].h *= 1.01;
-    assert!(!still_near(&then, &both, support), "a move and a growth");
+    assert!(
+        !still_near(&then, &both, support, NEAR_SKIN),
+        "a move and a growth"
+    );
     let mut narrower = then.clone();
     narrower[3].h *= 0.9;
-    assert!(still_near(&then, &narrower, support), "a smaller h");
+    assert!(
+        still_near(&then, &narrower, support, NEAR_SKIN),
+        "a smaller h"
+    );
     // points outside the sums (at infinity) in both count as unmoved, in one only not
     let mut outside = then.clone();
     outside[5].r = DVec2::INFINITY;
-    assert!(still_near(&outside, &outside, support));
-    assert!(!still_near(&then, &outside, support));
+    assert!(still_near(&outside, &outside, support, NEAR_SKIN));
+    assert!(!still_near(&then, &outside, support, NEAR_SKIN));
     let mut lost = then.clone();
     lost[5].r.x = f64::NAN;
-    assert!(!still_near(&then, &lost, support), "a NaN position");
+    assert!(
+        !still_near(&then, &lost, support, NEAR_SKIN),
+        "a NaN position"
+    );
 }
 
 #[test]

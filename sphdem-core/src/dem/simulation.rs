@@ -3,8 +3,9 @@
 //! rotation (Allen & Tildesley, the scheme of LIGGGHTS):
 //!
 //! 1. v ← v + (Δt/2) a, ω ← ω + (Δt/2) α; r ← r + Δt v (half kick, drift);
-//! 2. refresh the neighbour structure and ghosts; contact forces and torques (of the other
-//!    grains, the declared walls and the wall particles' surface) at the new positions, with the velocities predicted to the full step, v + (Δt/2) a_old (the
+//! 2. refresh the neighbour structure (Verlet lists, and near lists within a thin skin of
+//!    contact range) and ghosts; contact forces and torques (of the other grains, the declared
+//!    walls and the wall particles' surface) at the new positions, with the velocities predicted to the full step, v + (Δt/2) a_old (the
 //!    half-step velocity alone makes the dashpot first-order accurate: at e = 0.1 and
 //!    Δt = t_c/50 it gives e = 0.087); gravity; the [`DemHooks::after_forces`] hook;
 //! 3. v ← v + (Δt/2) a, ω ← ω + (Δt/2) α (second half kick).
@@ -28,7 +29,7 @@ use crate::error::SimError;
 use crate::globals::Globals;
 use crate::halo::exact_sum::split_independent_sum;
 use crate::halo::Halo;
-use crate::neighbours::{Located, VerletLists};
+use crate::neighbours::{Located, NearLists, VerletLists};
 use crate::params::Params;
 use crate::particle::Kind;
 use crate::species::Species;
@@ -88,6 +89,13 @@ impl History {
     }
 }
 
+/// The skin of the grains' near lists, a fraction of the contact reach (which holds 5 % for the
+/// coming half step already, see [`DemSimulation::new`]): thin, because grains in a bed or on
+/// a lattice sit at about a diameter from their neighbours, so that a grain's next neighbours
+/// beyond contact are a few percent of a diameter out, where a thick skin would keep them in
+/// every contact sum. The lists hold while no grain moves more than 0.01 R.
+const NEAR_SKIN: f64 = 0.01;
+
 /// The slots of a history in use for a grain touching `contacts` bodies (only with friction).
 #[inline(always)]
 fn held<S: DemScheme>(contacts: u32) -> usize {
@@ -122,6 +130,12 @@ struct Working {
     /// kernel radius and the Verlet skin (built at each check-out, so they hold until the next
     /// rebuild).
     wall_lists: VerletLists,
+    /// Each owned grain's candidates of the Verlet lists within the near skin of contact range
+    /// (built over the predicted states): the contact sum runs over these. A bed falling freely
+    /// or resting on a loose lattice has Verlet candidates but nothing within the near skin, so
+    /// its contact sums visit nothing; the test each candidate still passes in the sum keeps
+    /// the contacts, and their order, those of the Verlet lists.
+    near: NearLists<DVec3>,
 }
 
 /// What a grain's contacts read of the other body: its position, radius, mass and tag, and its
@@ -342,7 +356,10 @@ impl<S: DemScheme> DemSimulation<S> {
             dem,
             walls,
             particle_walls: None,
-            work: Working::default(),
+            work: Working {
+                near: NearLists::with_skin(NEAR_SKIN),
+                ..Default::default()
+            },
             _scheme: PhantomData,
         };
         sim.check_time_step()?;
@@ -741,6 +758,21 @@ impl<S: DemScheme> DemSimulation<S> {
         Ok(())
     }
 
+    /// Make the near lists hold every contact of the predicted states (as the contact sum
+    /// starts): rebuilt from the Verlet lists unless they still hold. Each rank decides alone:
+    /// the contact sum tests every candidate, so which build of the near lists it runs over
+    /// never changes a result.
+    fn hold_near_lists(&mut self) {
+        if S::NO_DEM_CONTACTS {
+            return;
+        }
+        let (support, w) = (self.data.support(), &mut self.work);
+        if !w.near.hold(self.data.lists(), &w.predicted, support) {
+            let n = w.contacts.len();
+            w.near.build(self.data.lists(), &w.predicted, n, support);
+        }
+    }
+
     /// The predicted state (see [`Predicted`]) of every grain from index `from` on, `half` = Δt/2.
     fn predict(&mut self, from: usize, half: f64) {
         let w = &mut self.work;
@@ -804,6 +836,7 @@ impl<S: DemScheme> DemSimulation<S> {
     /// sum at once. Returns true if every owned grain's motion is finite (checked with `kick`
     /// only).
     fn contact_forces(&mut self, dt: f64, kick: bool) -> Result<bool, SimError> {
+        self.hold_near_lists();
         let p = DemParams { dt, ..self.dem };
         let half = 0.5 * dt;
         let w = &mut self.work;
@@ -812,8 +845,13 @@ impl<S: DemScheme> DemSimulation<S> {
             .particle_walls
             .as_ref()
             .filter(|_| S::WALL_PARTICLE_CONTACTS);
-        let (predicted, bodies, fluid, wall_lists) =
-            (&w.predicted, &w.bodies, &w.fluid, &w.wall_lists);
+        let (predicted, bodies, fluid, wall_lists, near) = (
+            &w.predicted,
+            &w.bodies,
+            &w.fluid,
+            &w.wall_lists,
+            w.near.lists(),
+        );
         let n = w.contacts.len();
         let (overflow, sound) = w.motion[..n]
             .par_iter_mut()
@@ -824,7 +862,7 @@ impl<S: DemScheme> DemSimulation<S> {
                 let a = predicted[i];
                 let mut sum = ContactSum::new::<S>(count, old, new, a.radius);
                 if !S::NO_DEM_CONTACTS {
-                    for n in data.packed_neighbours(predicted, i) {
+                    for n in data.packed_neighbours(near, predicted, i) {
                         let b = n.p;
                         let c =
                             Contact::between(n.dr, a.radius, b.radius, a.v, b.v, a.omega, b.omega);

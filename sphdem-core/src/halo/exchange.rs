@@ -125,6 +125,12 @@ trait GhostSlots<G>: Sync {
     fn state(&self, i: usize) -> G;
     /// Set the ghost states of `range` to `states`, in parallel.
     fn set_states(&mut self, range: Range<usize>, states: &[G]);
+    /// Set the ghost states of `range` to those of their owners `send` (each before `range`:
+    /// owned, or a ghost of an earlier link) mapped through the face, in parallel: a link
+    /// within this rank, in one pass and without a buffer.
+    fn map_states<V: Vector>(&mut self, send: &[(u32, Transform<V>)], range: Range<usize>)
+    where
+        G: Fields<V>;
 }
 
 /// The particles themselves.
@@ -140,6 +146,16 @@ impl<V: Vector, P: Species<V>> GhostSlots<P::Ghost> for Whole<'_, V, P> {
             .par_iter_mut()
             .zip(states.par_iter())
             .for_each(|(p, g)| p.set_ghost(g));
+    }
+    fn map_states<W: Vector>(&mut self, send: &[(u32, Transform<W>)], range: Range<usize>)
+    where
+        P::Ghost: Fields<W>,
+    {
+        let (owners, ghosts) = self.0.split_at_mut(range.start);
+        ghosts[..range.len()]
+            .par_iter_mut()
+            .zip(send.par_iter())
+            .for_each(|(p, (i, t))| p.set_ghost(&owners[*i as usize].ghost().transformed(t)));
     }
 }
 
@@ -157,11 +173,22 @@ impl<G: Copy + Send + Sync> GhostSlots<G> for States<'_, G> {
             .zip(states.par_iter())
             .for_each(|(p, g)| *p = *g);
     }
+    fn map_states<V: Vector>(&mut self, send: &[(u32, Transform<V>)], range: Range<usize>)
+    where
+        G: Fields<V>,
+    {
+        let (owners, ghosts) = self.0.split_at_mut(range.start);
+        ghosts[..range.len()]
+            .par_iter_mut()
+            .zip(send.par_iter())
+            .for_each(|(g, (i, t))| *g = owners[*i as usize].transformed(t));
+    }
 }
 
 /// Replay the ghost lists of the last `make_ghosts` of `links`, link by link in the same order:
 /// each ghost slot takes its owner's state mapped through the face (ghosts of ghosts are
-/// refreshed after the ghosts they copy), with `send` and `arrived` as the buffers.
+/// refreshed after the ghosts they copy), with `send` and `arrived` as the buffers of the links
+/// to other ranks.
 fn replay<V: Vector, T: Transport, G: Fields<V>>(
     transport: &T,
     links: &[Link<V>],
@@ -170,6 +197,15 @@ fn replay<V: Vector, T: Transport, G: Fields<V>>(
     arrived: &mut Vec<G>,
 ) {
     for link in links {
+        if link.local {
+            assert_eq!(
+                link.send.len(),
+                link.recv.len(),
+                "a ghost list changed between rebuilds"
+            );
+            slots.map_states(&link.send, link.recv.clone());
+            continue;
+        }
         send.clear();
         let owners = &*slots;
         send.par_extend(
@@ -177,13 +213,9 @@ fn replay<V: Vector, T: Transport, G: Fields<V>>(
                 .par_iter()
                 .map(|(i, t)| owners.state(*i as usize).transformed(t)),
         );
-        let states = if link.local {
-            &*send
-        } else {
-            arrived.clear();
-            transport.swap(link.to, link.from, link.tag, send, arrived);
-            &*arrived
-        };
+        arrived.clear();
+        transport.swap(link.to, link.from, link.tag, send, arrived);
+        let states = &*arrived;
         assert_eq!(
             states.len(),
             link.recv.len(),
