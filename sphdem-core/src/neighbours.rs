@@ -566,8 +566,37 @@ impl<V: Vector> NearLists<V> {
         points: &[P],
         support: f64,
     ) -> bool {
+        self.hold_from(verlet, points, 0, support)
+    }
+
+    /// [`NearLists::hold`] testing only the points from index `from` on: for a caller that has
+    /// tested the ones before with [`NearLists::holds_point`] (in a pass over them it makes
+    /// anyway).
+    pub fn hold_from<P: Located<V> + Sync>(
+        &self,
+        verlet: &VerletLists,
+        points: &[P],
+        from: usize,
+        support: f64,
+    ) -> bool {
         self.verlet_build == verlet.builds
-            && still_near(&self.built_from, points, support, self.skin)
+            && self.built_from.len() == points.len()
+            && still_near(
+                &self.built_from[from..],
+                &points[from..],
+                support,
+                self.skin,
+            )
+    }
+
+    /// Whether point `i`, now at `now`, keeps the lists holding ([`still_near`] for one point;
+    /// false for a point they were not built over).
+    #[inline(always)]
+    pub fn holds_point<P: Located<V>>(&self, i: usize, now: &P, support: f64) -> bool {
+        let half_skin = 0.5 * self.skin * support;
+        self.built_from
+            .get(i)
+            .is_some_and(|then| point_still_near(then, now, support, half_skin))
     }
 
     /// The lists.
@@ -590,18 +619,7 @@ where
 {
     use rayon::prelude::*;
     let half_skin = 0.5 * skin * support;
-    let held = |(a, b): (&P, &Q)| {
-        let (h, moved2) = (a.smoothing_length(), (a.position() - b.position()).norm2());
-        let grown = b.smoothing_length() - h;
-        let budget = if grown > 0.0 {
-            half_skin * h - support * grown
-        } else {
-            half_skin * h
-        };
-        // (a point at infinity has a NaN displacement, so only such a point is tested for it)
-        (budget > 0.0 && moved2 < budget * budget)
-            || !(a.position().is_finite() || b.position().is_finite())
-    };
+    let held = |(a, b): (&P, &Q)| point_still_near(a, b, support, half_skin);
     // in pieces, each tested in a plain loop: rayon's `all` over single points checks a shared
     // stop flag at every point, which cost more than the test itself
     then.len() == now.len()
@@ -609,6 +627,31 @@ where
             .par_chunks(PIECE)
             .zip(now.par_chunks(PIECE))
             .all(|(a, b)| a.iter().zip(b).all(held))
+}
+
+/// Whether one point, at `then` when near lists were built and at `now`, keeps them holding: it
+/// moved by δ with δ + `support`·max(0, h_now − h_then) < `half_skin`·h_then, where
+/// `half_skin` = skin·support/2 ([`still_near`]). A point at infinity in both counts as unmoved.
+#[inline(always)]
+fn point_still_near<P: Located<V>, Q: Located<V>, V: Vector>(
+    then: &P,
+    now: &Q,
+    support: f64,
+    half_skin: f64,
+) -> bool {
+    let (h, moved2) = (
+        then.smoothing_length(),
+        (then.position() - now.position()).norm2(),
+    );
+    let grown = now.smoothing_length() - h;
+    let budget = if grown > 0.0 {
+        half_skin * h - support * grown
+    } else {
+        half_skin * h
+    };
+    // (a point at infinity has a NaN displacement, so only such a point is tested for it)
+    (budget > 0.0 && moved2 < budget * budget)
+        || !(then.position().is_finite() || now.position().is_finite())
 }
 
 /// Whether every point with a finite position has the same smoothing length, so that a pair sum

@@ -163,8 +163,8 @@ pub struct DemMotion {
     pub torque: DVec3,
 }
 
-/// What stays fixed in a grain between rebuilds: its identity, kind, radius, mass and moment of
-/// inertia.
+/// What stays fixed in a grain between rebuilds: its identity, kind, radius, mass, and the
+/// inverses of its mass and moment of inertia (a step multiplies by them: F·(1/m), T·(1/I)).
 #[derive(Copy, Clone, Debug, Default, PartialEq)]
 pub struct Body {
     /// Unique identifier.
@@ -175,8 +175,10 @@ pub struct Body {
     pub radius: f64,
     /// Mass m.
     pub mass: f64,
-    /// Moment of inertia I.
-    pub inertia: f64,
+    /// 1/m.
+    pub inv_mass: f64,
+    /// 1/I, with I the moment of inertia.
+    pub inv_inertia: f64,
 }
 
 impl DemParticle {
@@ -188,7 +190,8 @@ impl DemParticle {
             iam: self.iam,
             radius: self.radius,
             mass: self.mass,
-            inertia: self.inertia,
+            inv_mass: 1.0 / self.mass,
+            inv_inertia: 1.0 / self.inertia,
         }
     }
 }

@@ -136,6 +136,10 @@ struct Working {
     /// its contact sums visit nothing; the test each candidate still passes in the sum keeps
     /// the contacts, and their order, those of the Verlet lists.
     near: NearLists<DVec3>,
+    /// Whether the near lists hold for every owned grain after the last drift (tested in the
+    /// drift's pass, so that only the ghosts are left to test as the contact sum starts); false
+    /// when there was no drift since the last contact sum.
+    near_holds_owned: bool,
 }
 
 /// What a grain's contacts read of the other body: its position, radius, mass and tag, and its
@@ -283,16 +287,48 @@ impl<'a> ContactSum<'a> {
     }
 
     /// Store the sum: the grain's accelerations (a moving grain only) with gravity and its
-    /// contact count (the slots of the new history beyond it are stale, never read). True if it
-    /// touches more bodies than the history holds (with friction).
+    /// contact count (the slots of the new history beyond it are stale, never read). Returns
+    /// the accelerations (F/m + g, T/I; those the grain has if it does not move), and true if
+    /// it touches more bodies than the history holds (with friction).
     #[inline(always)]
-    fn finish<S: DemScheme>(self, motion: &mut DemMotion, body: &Body, gravity: DVec3) -> bool {
-        if body.iam == Kind::Dem {
-            motion.f = self.force / body.mass + gravity;
-            motion.torque = self.torque / body.inertia;
-        }
+    fn finish<S: DemScheme>(
+        self,
+        motion: &mut DemMotion,
+        body: &Body,
+        gravity: DVec3,
+    ) -> (Accelerations, bool) {
+        let a = if body.iam == Kind::Dem {
+            let a = Accelerations {
+                f: self.force * body.inv_mass + gravity,
+                torque: self.torque * body.inv_inertia,
+            };
+            (motion.f, motion.torque) = (a.f, a.torque);
+            a
+        } else {
+            Accelerations::of(motion)
+        };
         *self.count = self.contacts as u32;
-        S::FRICTION && self.contacts > MAX_CONTACTS
+        (a, S::FRICTION && self.contacts > MAX_CONTACTS)
+    }
+}
+
+/// A grain's linear and angular accelerations, F/m and T/I: handed from its contact sum to its
+/// kick as values, so that the kick does not read back what the sum has just stored (a load
+/// that straddles two stores waits for both).
+#[derive(Copy, Clone)]
+struct Accelerations {
+    f: DVec3,
+    torque: DVec3,
+}
+
+impl Accelerations {
+    /// The accelerations stored in `m`.
+    #[inline(always)]
+    fn of(m: &DemMotion) -> Self {
+        Accelerations {
+            f: m.f,
+            torque: m.torque,
+        }
     }
 }
 
@@ -763,13 +799,20 @@ impl<S: DemScheme> DemSimulation<S> {
     /// the contact sum tests every candidate, so which build of the near lists it runs over
     /// never changes a result.
     fn hold_near_lists(&mut self) {
+        let owned_tested = std::mem::take(&mut self.work.near_holds_owned);
         if S::NO_DEM_CONTACTS {
             return;
         }
         let (support, w) = (self.data.support(), &mut self.work);
-        if !w.near.hold(self.data.lists(), &w.predicted, support) {
-            let n = w.contacts.len();
-            w.near.build(self.data.lists(), &w.predicted, n, support);
+        let n = w.contacts.len();
+        let lists = self.data.lists();
+        let holds = if owned_tested {
+            w.near.hold_from(lists, &w.predicted, n, support)
+        } else {
+            w.near.hold(lists, &w.predicted, support)
+        };
+        if !holds {
+            w.near.build(lists, &w.predicted, n, support);
         }
     }
 
@@ -783,15 +826,16 @@ impl<S: DemScheme> DemSimulation<S> {
     }
 
     /// Step 1: half kick with the last accelerations, then drift, and the owned grains'
-    /// predicted state. Returns the largest displacement of an owned grain since the last
-    /// rebuild (infinite if a position is not finite, so the rebuild's check names it).
+    /// predicted state, tested against the near lists ([`Working::near_holds_owned`]). Returns
+    /// the largest displacement of an owned grain since the last rebuild (infinite if a
+    /// position is not finite, so the rebuild's check names it).
     fn kick_drift(&mut self, dt: f64) -> f64 {
         let half = 0.5 * dt;
         let n = self.work.contacts.len();
-        let built = self.data.built_positions();
+        let (built, support) = (self.data.built_positions(), self.data.support());
         let w = &mut self.work;
         let (motion, bodies) = (&mut w.motion[..n], &w.bodies[..n]);
-        let fluid = &w.fluid;
+        let (fluid, near) = (&w.fluid, &w.near);
         let displacement = |m: &DemMotion, r0: Option<&DVec3>| -> f64 {
             let d2 = r0.map_or(f64::INFINITY, |r0| (m.r - *r0).length_squared());
             if d2.is_nan() {
@@ -800,7 +844,7 @@ impl<S: DemScheme> DemSimulation<S> {
                 d2
             }
         };
-        motion
+        let (moved2, near_holds) = motion
             .par_iter_mut()
             .zip(bodies.par_iter().zip(w.predicted[..n].par_iter_mut()))
             .enumerate()
@@ -811,10 +855,12 @@ impl<S: DemScheme> DemSimulation<S> {
                     m.r += m.v * dt;
                 }
                 *p = Predicted::of::<S>(m, b, half);
-                displacement(m, built.get(i))
+                let holds = S::NO_DEM_CONTACTS || near.holds_point(i, p, support);
+                (displacement(m, built.get(i)), holds)
             })
-            .reduce(|| 0.0, f64::max)
-            .sqrt()
+            .reduce(|| (0.0, true), |(d1, h1), (d2, h2)| (d1.max(d2), h1 && h2));
+        w.near_holds_owned = near_holds;
+        moved2.sqrt()
     }
 
     /// Step 3: the second half kick. Returns true if every owned grain's motion is finite.
@@ -827,7 +873,7 @@ impl<S: DemScheme> DemSimulation<S> {
             .par_iter_mut()
             .zip(bodies.par_iter())
             .enumerate()
-            .map(|(i, (m, b))| second_half_kick::<S>(m, b, fluid, i, half))
+            .map(|(i, (m, b))| second_half_kick::<S>(m, Accelerations::of(m), b, fluid, i, half))
             .reduce(|| true, |a, b| a && b)
     }
 
@@ -889,8 +935,9 @@ impl<S: DemScheme> DemSimulation<S> {
                     let tag = PARTICLE_WALL_TAG;
                     sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
                 }
-                let overflow = sum.finish::<S>(motion, &bodies[i], gravity).then_some(i);
-                let sound = !kick || second_half_kick::<S>(motion, &bodies[i], fluid, i, half);
+                let (acc, overflow) = sum.finish::<S>(motion, &bodies[i], gravity);
+                let sound = !kick || second_half_kick::<S>(motion, acc, &bodies[i], fluid, i, half);
+                let overflow = overflow.then_some(i);
                 (overflow, sound)
             })
             .reduce(
@@ -975,19 +1022,21 @@ fn kick_acceleration<S: DemScheme>(f: DVec3, fluid: &[DVec3], i: usize) -> DVec3
     }
 }
 
-/// The second half kick of owned grain `i` (a moving one: v ← v + (Δt/2)(a + a_fluid),
-/// ω ← ω + (Δt/2) α, `half` = Δt/2). Returns true if its motion is finite.
+/// The second half kick of owned grain `i` of accelerations `a` (a moving one:
+/// v ← v + (Δt/2)(a + a_fluid), ω ← ω + (Δt/2) α, `half` = Δt/2). Returns true if its motion is
+/// finite.
 #[inline(always)]
 fn second_half_kick<S: DemScheme>(
     m: &mut DemMotion,
+    a: Accelerations,
     b: &Body,
     fluid: &[DVec3],
     i: usize,
     half: f64,
 ) -> bool {
     if !S::FIXED_DEM && b.iam == Kind::Dem {
-        m.v += kick_acceleration::<S>(m.f, fluid, i) * half;
-        m.omega += m.torque * half;
+        m.v += kick_acceleration::<S>(a.f, fluid, i) * half;
+        m.omega += a.torque * half;
     }
-    m.r.is_finite() && m.v.is_finite() && m.omega.is_finite() && m.f.is_finite()
+    m.r.is_finite() && m.v.is_finite() && m.omega.is_finite() && a.f.is_finite()
 }
