@@ -193,6 +193,34 @@ fn near_lists_are_not_reused_across_a_verlet_rebuild() {
     assert!(near.hold(&lists, &states, 2.0));
 }
 
+#[test]
+fn the_near_test_split_point_by_point_and_over_the_rest_agrees_with_the_whole() {
+    let (then, lists) = scattered(0.04, 0.5);
+    let (support, from) = (2.0, 120);
+    let mut near = NearLists::default();
+    near.build(&lists, &then, then.len(), support);
+    // the test of a caller that checks the points before `from` in a pass of its own
+    let split = |now: &[EndState<DVec2>]| {
+        (0..from).all(|i| near.holds_point(i, &now[i], support))
+            && near.hold_from(&lists, now, from, support)
+    };
+    let moved = |k: usize, by: f64| {
+        let mut now = then.clone();
+        now[k].r.x += by * NEAR_SKIN * support * now[k].h;
+        now
+    };
+    for k in [3, 119, 120, 299] {
+        for by in [0.49, 0.51] {
+            let now = moved(k, by);
+            assert_eq!(split(&now), near.hold(&lists, &now, support), "{k} by {by}");
+            assert_eq!(split(&now), by < 0.5, "{k} by {by}");
+        }
+    }
+    // a point beyond the lists' points is not held, nor a set of another size
+    assert!(!near.holds_point(then.len(), &then[0], support));
+    assert!(!near.hold_from(&lists, &then[1..], from, support));
+}
+
 struct Shifted;
 impl Scheme for Shifted {
     type V = DVec2;
