@@ -549,12 +549,9 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
             .fill(ps.len(), |i| (ps[i].position(), ps[i].smoothing_length()));
         self.grid.sort_within_cells(|i| ps[i as usize].tag());
         self.scratch.clear();
-        self.scratch.extend(
-            self.grid
-                .entries()
-                .iter()
-                .map(|e| self.particles[e.index as usize]),
-        );
+        let ps = &self.particles;
+        self.scratch
+            .par_extend(self.grid.entries().par_iter().map(|e| ps[e.index as usize]));
         std::mem::swap(&mut self.particles, &mut self.scratch);
 
         let t0 = Instant::now();

@@ -133,22 +133,27 @@ declare_fields! {
     }
 }
 
-impl Located<DVec3> for DemParticle {
-    #[inline(always)]
-    fn position(&self) -> DVec3 {
-        self.r
-    }
-    /// The reach length of a grain is its radius: the container's support factor times the
-    /// larger radius of a pair covers the reach of the contact law.
-    #[inline(always)]
-    fn smoothing_length(&self) -> f64 {
-        self.radius
-    }
+/// `Located` for grain types at their centre `r`, with the radius as the reach length: the
+/// container's support factor times the larger radius of a pair covers the reach of the
+/// contact law.
+macro_rules! located_by_radius {
+    ($($t:ty),*) => {$(
+        impl Located<DVec3> for $t {
+            #[inline(always)]
+            fn position(&self) -> DVec3 {
+                self.r
+            }
+            #[inline(always)]
+            fn smoothing_length(&self) -> f64 {
+                self.radius
+            }
+        }
+    )*};
 }
 
-/// What a step changes in a grain, and so what a ghost refresh carries from its owner: the
-/// motion. Radius, mass, inertia and kind are fixed between rebuilds; a ghost's contact history
-/// is never read (each grain sums its own contacts).
+located_by_radius!(DemParticle, ContactState);
+
+/// The motion of a grain: what a step changes in it.
 #[derive(Copy, Clone, Debug, Default, PartialEq)]
 pub struct DemMotion {
     /// Position of the centre.
@@ -161,6 +166,44 @@ pub struct DemMotion {
     pub f: DVec3,
     /// Angular acceleration T/I.
     pub torque: DVec3,
+}
+
+/// What the contacts of the other grains read of a grain, and so what a ghost refresh carries
+/// from its owner: position, radius, mass, tag and the velocities v and ω (in a DEM step, those
+/// predicted to the full step, see [`crate::dem::simulation`]). Position and radius come first
+/// (`repr(C)`, 96 bytes): the neighbour test of a candidate reads one cache line. A ghost's
+/// accelerations and contact history are those of the last rebuild: nothing reads them (each
+/// grain sums its own contacts).
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+#[repr(C)]
+pub struct ContactState {
+    /// Position of the centre.
+    pub r: DVec3,
+    /// Radius R.
+    pub radius: f64,
+    /// Velocity.
+    pub v: DVec3,
+    /// Mass m.
+    pub mass: f64,
+    /// Angular velocity ω.
+    pub omega: DVec3,
+    /// Unique identifier.
+    pub tag: u64,
+}
+
+impl ContactState {
+    /// The state of a grain of motion `m` and body `b` with the velocities `v`, `omega`.
+    #[inline(always)]
+    pub fn of(m: &DemMotion, b: &Body, v: DVec3, omega: DVec3) -> Self {
+        ContactState {
+            r: m.r,
+            radius: b.radius,
+            v,
+            mass: b.mass,
+            omega,
+            tag: b.tag,
+        }
+    }
 }
 
 /// What stays fixed in a grain between rebuilds: its identity, kind, radius, mass, and the
@@ -182,6 +225,24 @@ pub struct Body {
 }
 
 impl DemParticle {
+    /// The motion of the grain.
+    #[inline(always)]
+    pub fn motion(&self) -> DemMotion {
+        DemMotion {
+            r: self.r,
+            v: self.v,
+            omega: self.omega,
+            f: self.f,
+            torque: self.torque,
+        }
+    }
+
+    /// Take the motion `m`.
+    #[inline(always)]
+    pub fn set_motion(&mut self, m: &DemMotion) {
+        (self.r, self.v, self.omega, self.f, self.torque) = (m.r, m.v, m.omega, m.f, m.torque);
+    }
+
     /// The fixed properties of the grain.
     #[inline(always)]
     pub fn body(&self) -> Body {
@@ -197,26 +258,27 @@ impl DemParticle {
 }
 
 declare_fields! {
-    impl[] Fields<DVec3> for DemMotion;
+    impl[] Fields<DVec3> for ContactState;
     density_drop_if |_p| false;
-    fields { r: Position, v: Velocity, omega: Axial, f: Displacement, torque: Axial }
+    fields { r: Position, radius: Plain, v: Velocity, mass: Plain, omega: Axial, tag: Tag }
 }
 
 impl Species<DVec3> for DemParticle {
-    type Ghost = DemMotion;
+    type Ghost = ContactState;
     #[inline(always)]
-    fn ghost(&self) -> DemMotion {
-        DemMotion {
+    fn ghost(&self) -> ContactState {
+        ContactState {
             r: self.r,
+            radius: self.radius,
             v: self.v,
+            mass: self.mass,
             omega: self.omega,
-            f: self.f,
-            torque: self.torque,
+            tag: self.tag,
         }
     }
     #[inline(always)]
-    fn set_ghost(&mut self, g: &DemMotion) {
-        (self.r, self.v, self.omega, self.f, self.torque) = (g.r, g.v, g.omega, g.f, g.torque);
+    fn set_ghost(&mut self, g: &ContactState) {
+        (self.r, self.v, self.omega) = (g.r, g.v, g.omega);
     }
     #[inline(always)]
     fn tag(&self) -> u64 {

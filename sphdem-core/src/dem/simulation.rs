@@ -19,7 +19,8 @@
 use super::contact::{reduced, Contact, NormalLaw};
 use super::params::{DemParams, LawConstants};
 use super::particle::{
-    Body, DemMotion, DemParticle, MAX_CONTACTS, MAX_WALLS, NO_CONTACT, PARTICLE_WALL_TAG, WALL_TAG,
+    Body, ContactState, DemMotion, DemParticle, MAX_CONTACTS, MAX_WALLS, NO_CONTACT,
+    PARTICLE_WALL_TAG, WALL_TAG,
 };
 use super::particle_walls::{ParticleWalls, WallParticle};
 use super::scheme::DemScheme;
@@ -29,7 +30,7 @@ use crate::error::SimError;
 use crate::globals::Globals;
 use crate::halo::exact_sum::split_independent_sum;
 use crate::halo::Halo;
-use crate::neighbours::{Located, NearLists, VerletLists};
+use crate::neighbours::{NearLists, VerletLists};
 use crate::params::Params;
 use crate::particle::Kind;
 use crate::species::Species;
@@ -106,15 +107,23 @@ fn held<S: DemScheme>(contacts: u32) -> usize {
     }
 }
 
-/// The working state of a run of steps: compact arrays in the particles' order (owned grains,
-/// then ghosts), stepped in place of the grains and written back to them before every rebuild
-/// and at the end of every public call, so a step streams through a few dense arrays and never
-/// through the contact histories of grains that touch nothing.
+/// The working state of a run of steps: compact arrays in the particles' order, stepped in place
+/// of the grains and written back to them before every rebuild and at the end of every public
+/// call, so a step streams through a few dense arrays and never through the contact histories
+/// of grains that touch nothing.
 #[derive(Default)]
 struct Working {
+    /// Whether the arrays hold the grains (from a check-out to the next [`Working::clear`]).
+    checked_out: bool,
+    /// The motion and fixed properties of each owned grain.
     motion: Vec<DemMotion>,
     bodies: Vec<Body>,
-    predicted: Vec<Predicted>,
+    /// What the contacts read of every grain, owned and ghosts: the state at the last contact
+    /// evaluation with the velocities predicted to the full step, v + (Δt/2) a and
+    /// ω + (Δt/2) α (see the module documentation). A ghost's comes from its owner's through
+    /// the halo; it is exactly the state predicted from the ghost's own motion, since the faces
+    /// of grains are periodic or between ranks (a shift, which leaves vectors as they are).
+    predicted: Vec<ContactState>,
     /// The number of bodies each owned grain touched at the last contact evaluation (more than
     /// `MAX_CONTACTS` only on the way to an error), apart from the histories so that a grain
     /// touching nothing never reads its history.
@@ -142,58 +151,30 @@ struct Working {
     near_holds_owned: bool,
 }
 
-/// What a grain's contacts read of the other body: its position, radius, mass and tag, and its
-/// velocities predicted to the full step, v + (Δt/2) a and ω + (Δt/2) α (see the module
-/// documentation). Packed for all grains, ghosts included, once per contact evaluation.
-/// Position and radius come first (`repr(C)`, 96 bytes): the neighbour test of a candidate reads
-/// one cache line.
-#[derive(Copy, Clone, Debug, Default)]
-#[repr(C)]
-struct Predicted {
-    r: DVec3,
-    radius: f64,
-    v: DVec3,
-    mass: f64,
-    omega: DVec3,
-    tag: u64,
-}
-
-impl Predicted {
-    /// The predicted state of a grain (motion `m`, body `b`) at a half step `half` = Δt/2 (the
-    /// velocities of a grain that does not move, `FIXED_DEM` or a boundary grain, are taken as
-    /// they are).
-    #[inline(always)]
-    fn of<S: DemScheme>(m: &DemMotion, b: &Body, half: f64) -> Self {
-        let (v, omega) = if S::FIXED_DEM || b.iam != Kind::Dem {
-            (m.v, m.omega)
-        } else {
-            (m.v + m.f * half, m.omega + m.torque * half)
-        };
-        Predicted {
-            r: m.r,
-            v,
-            omega,
-            radius: b.radius,
-            mass: b.mass,
-            tag: b.tag,
-        }
+/// The velocities of a grain of motion `m` and kind `iam` predicted to the full step,
+/// v + (Δt/2) a and ω + (Δt/2) α at a half step `half` = Δt/2 (those of a grain that does not
+/// move, `FIXED_DEM` or a boundary grain, as they are).
+#[inline(always)]
+fn predicted_velocities<S: DemScheme>(m: &DemMotion, iam: Kind, half: f64) -> (DVec3, DVec3) {
+    if S::FIXED_DEM || iam != Kind::Dem {
+        (m.v, m.omega)
+    } else {
+        (m.v + m.f * half, m.omega + m.torque * half)
     }
 }
 
-impl Located<DVec3> for Predicted {
-    #[inline(always)]
-    fn position(&self) -> DVec3 {
-        self.r
-    }
-    #[inline(always)]
-    fn smoothing_length(&self) -> f64 {
-        self.radius
-    }
+/// The state the contacts read of a grain of motion `m` and body `b`, predicted to the full step
+/// (`half` = Δt/2).
+#[inline(always)]
+fn predicted<S: DemScheme>(m: &DemMotion, b: &Body, half: f64) -> ContactState {
+    let (v, omega) = predicted_velocities::<S>(m, b.iam, half);
+    ContactState::of(m, b, v, omega)
 }
 
 impl Working {
     /// Forget the working state (nothing is written back until the next check-out).
     fn clear(&mut self) {
+        self.checked_out = false;
         self.motion.clear();
         self.bodies.clear();
         self.predicted.clear();
@@ -340,8 +321,8 @@ pub struct DemSimulation<S: DemScheme> {
     pub params: Params,
     /// The DEM constants.
     pub dem: DemParams<S::Law>,
-    /// The walls the project declares.
-    pub walls: Vec<Wall>,
+    /// The walls the project declares (at most `MAX_WALLS`, checked in [`DemSimulation::new`]).
+    walls: Vec<Wall>,
     /// The surface of the wall particles the grains collide with, if any are given
     /// ([`DemSimulation::set_wall_particles`]; in a coupled scene the fluid's).
     particle_walls: Option<ParticleWalls>,
@@ -414,9 +395,8 @@ impl<S: DemScheme> DemSimulation<S> {
             self.data.halo().agree(overlap)?;
             let dt = self.dem.dt;
             self.check_out();
-            self.predict(0, 0.5 * dt);
+            self.predict(0.5 * dt);
             self.contact_forces(dt, false)?;
-            self.data.sync_ghost_states(&mut self.work.motion);
             self.check_in();
         }
         Ok(())
@@ -509,6 +489,11 @@ impl<S: DemScheme> DemSimulation<S> {
             .fold(0.0f64, |r, g| r.max(g.radius));
         let r_max = -self.data.halo().min_all(-r_max);
         1.05 * self.dem.law.wall_reach(r_max)
+    }
+
+    /// The walls the project declared.
+    pub fn walls(&self) -> &[Wall] {
+        &self.walls
     }
 
     /// The surface of the wall particles, if the grains have one.
@@ -672,20 +657,25 @@ impl<S: DemScheme> DemSimulation<S> {
     /// Fill the working state from the grains (after a rebuild, or before a run of steps).
     fn check_out(&mut self) {
         let w = &mut self.work;
-        let all = self.data.all();
-        w.motion.clear();
-        w.motion.par_extend(all.par_iter().map(|g| g.ghost()));
-        w.bodies.clear();
-        w.bodies.par_extend(all.par_iter().map(|g| g.body()));
         let locals = self.data.locals();
+        w.checked_out = true;
+        w.motion.clear();
+        w.motion.par_extend(locals.par_iter().map(|g| g.motion()));
+        w.bodies.clear();
+        w.bodies.par_extend(locals.par_iter().map(|g| g.body()));
         w.contacts.clear();
         w.contacts
             .par_extend(locals.par_iter().map(|g| g.contacts as u32));
-        w.history.clear();
-        w.history.par_extend(locals.par_iter().map(History::of));
-        w.next.clear();
+        // only the histories in use are read: those of grains that touch nothing stay stale
+        w.history.resize(locals.len(), History::EMPTY);
+        w.history
+            .par_iter_mut()
+            .zip(locals.par_iter())
+            .filter(|(_, g)| held::<S>(g.contacts as u32) > 0)
+            .for_each(|(h, g)| *h = History::of(g));
         w.next.resize(locals.len(), History::EMPTY);
-        w.predicted.resize(all.len(), Predicted::default());
+        w.predicted
+            .resize(self.data.all().len(), ContactState::default());
         if let Some(walls) = self
             .particle_walls
             .as_ref()
@@ -709,25 +699,40 @@ impl<S: DemScheme> DemSimulation<S> {
         }
     }
 
-    /// Write the working state back into the grains (ghosts included).
+    /// Write the working state back into the grains: each owned grain takes its motion and
+    /// contact history, each ghost its owner's position and velocities (through the halo, in the
+    /// buffer of the predicted states: they are predicted again before the next contact sum).
     fn check_in(&mut self) {
-        let w = &self.work;
+        if !self.work.checked_out {
+            return;
+        }
+        let w = &mut self.work;
         let n = w.contacts.len();
-        self.data
-            .all_mut()
+        w.predicted[..n]
+            .par_iter_mut()
+            .zip(w.motion.par_iter().zip(w.bodies.par_iter()))
+            .for_each(|(p, (m, b))| *p = ContactState::of(m, b, m.v, m.omega));
+        self.data.sync_ghost_states(&mut w.predicted);
+        let (locals, ghosts) = self.data.all_mut().split_at_mut(n);
+        ghosts
+            .par_iter_mut()
+            .zip(w.predicted[n..].par_iter())
+            .for_each(|(g, s)| g.set_ghost(s));
+        locals
             .par_iter_mut()
             .zip(w.motion.par_iter())
             .enumerate()
             .for_each(|(i, (g, m))| {
-                g.set_ghost(m);
-                if i < n {
-                    // the slots in use, then free ones
-                    let (h, held) = (&w.history[i], held::<S>(w.contacts[i]));
-                    g.contacts = w.contacts[i] as f64;
-                    g.touching = History::EMPTY.touching;
-                    g.springs = History::EMPTY.springs;
-                    g.touching[..held].copy_from_slice(&h.touching[..held]);
-                    g.springs[..held].copy_from_slice(&h.springs[..held]);
+                g.set_motion(m);
+                // the slots in use, then those in use before freed (the slots beyond a grain's
+                // count are free in the grain)
+                let (h, now) = (&w.history[i], held::<S>(w.contacts[i]));
+                let before = held::<S>(g.contacts as u32);
+                g.contacts = w.contacts[i] as f64;
+                g.touching[..now].copy_from_slice(&h.touching[..now]);
+                g.springs[..now].copy_from_slice(&h.springs[..now]);
+                for k in now..before {
+                    (g.touching[k], g.springs[k]) = (NO_CONTACT, DVec3::ZERO);
                 }
             });
     }
@@ -771,15 +776,13 @@ impl<S: DemScheme> DemSimulation<S> {
     }
 
     /// Bring the lists and ghosts up to date after the drift, given the largest displacement
-    /// of an owned grain since the last rebuild: while the lists hold, the ghosts' motion is
-    /// refreshed and their predicted state computed (the owned grains' comes from the drift);
-    /// else the grains are written back, rebuilt and checked out again, and every predicted
-    /// state computed. `half` = Δt/2.
+    /// of an owned grain since the last rebuild: while the lists hold, the ghosts take their
+    /// owners' predicted states (which come from the drift); else the grains are written back,
+    /// rebuilt and checked out again, and every predicted state computed. `half` = Δt/2.
     fn refresh(&mut self, moved: f64, half: f64) -> Result<(), SimError> {
         let moved = -self.data.halo().min_all(-moved);
         if self.data.lists_hold(moved) {
-            self.data.sync_ghost_states(&mut self.work.motion);
-            self.predict(self.work.contacts.len(), half);
+            self.data.sync_ghost_states(&mut self.work.predicted);
             return Ok(());
         }
         self.check_in();
@@ -790,7 +793,7 @@ impl<S: DemScheme> DemSimulation<S> {
             return Err(e);
         }
         self.check_out();
-        self.predict(0, half);
+        self.predict(half);
         Ok(())
     }
 
@@ -816,13 +819,27 @@ impl<S: DemScheme> DemSimulation<S> {
         }
     }
 
-    /// The predicted state (see [`Predicted`]) of every grain from index `from` on, `half` = Δt/2.
-    fn predict(&mut self, from: usize, half: f64) {
+    /// The predicted state ([`Working::predicted`]) of every grain, `half` = Δt/2: the owned
+    /// grains' from their working motion, the ghosts' from their own (as the rebuild made them).
+    fn predict(&mut self, half: f64) {
         let w = &mut self.work;
-        w.predicted[from..]
+        let n = w.contacts.len();
+        let (owned, ghosts) = w.predicted.split_at_mut(n);
+        owned
             .par_iter_mut()
-            .zip(w.motion[from..].par_iter().zip(w.bodies[from..].par_iter()))
-            .for_each(|(p, (m, b))| *p = Predicted::of::<S>(m, b, half));
+            .zip(w.motion.par_iter().zip(w.bodies.par_iter()))
+            .for_each(|(p, (m, b))| *p = predicted::<S>(m, b, half));
+        ghosts
+            .par_iter_mut()
+            .zip(self.data.all()[n..].par_iter())
+            .for_each(|(p, g)| {
+                let (v, omega) = predicted_velocities::<S>(&g.motion(), g.iam, half);
+                *p = ContactState {
+                    v,
+                    omega,
+                    ..g.ghost()
+                };
+            });
     }
 
     /// Step 1: half kick with the last accelerations, then drift, and the owned grains'
@@ -854,7 +871,7 @@ impl<S: DemScheme> DemSimulation<S> {
                     m.omega += m.torque * half;
                     m.r += m.v * dt;
                 }
-                *p = Predicted::of::<S>(m, b, half);
+                *p = predicted::<S>(m, b, half);
                 let holds = S::NO_DEM_CONTACTS || near.holds_point(i, p, support);
                 (displacement(m, built.get(i)), holds)
             })

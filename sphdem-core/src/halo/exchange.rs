@@ -53,6 +53,101 @@ struct Link<V: Vector> {
 /// Message tags: ghosts along axis d towards side s use `2d + s`, migration `8 + 2d + s`.
 const MIGRATION_TAG: i32 = 8;
 
+/// One step of a ghost refresh. The images a run of consecutive links within this rank makes
+/// are refreshed in one parallel pass: each ghost from its root (an owned particle, or a ghost
+/// refreshed by an earlier step) through the composed map, so a ghost of a ghost (an edge or
+/// corner image) needs no pass of its own. Composing is exact: the maps of one run act on
+/// different axes, each component of a position or vector is flipped (×±1) and shifted by at
+/// most one of them, and the density jumps of DENS_DROP are composed only where at most one is
+/// not zero (else the run ends there). An exchange with other ranks is a step of its own.
+#[derive(Clone, Debug)]
+enum Refresh<V: Vector> {
+    /// Ghosts `start..start + from.len()`, from their roots (all before `start`): (root, k),
+    /// the ghost being the root mapped through `maps[k]` (a few distinct maps, so that a refresh
+    /// streams 8 bytes per ghost besides the states).
+    Images {
+        start: usize,
+        from: Vec<(u32, u32)>,
+        maps: Vec<Transform<V>>,
+    },
+    /// Link `links[k]`, to or from other ranks.
+    Exchange(usize),
+}
+
+/// A run of consecutive local links being merged into one [`Refresh::Images`]: its first ghost,
+/// and each of its ghosts' root and composed map.
+struct Run<V: Vector> {
+    start: usize,
+    roots: Vec<(u32, Transform<V>)>,
+}
+
+impl<V: Vector> Run<V> {
+    /// The root and composed map of a ghost copying source `i` through `t` (a source within
+    /// the run stands for its own root), or `None` if the two maps cannot be composed exactly
+    /// (both jump the density).
+    fn root(&self, i: u32, t: Transform<V>) -> Option<(u32, Transform<V>)> {
+        match (i as usize).checked_sub(self.start) {
+            Some(g) => {
+                let (r, first) = self.roots[g];
+                (first.dens_add == 0.0 || t.dens_add == 0.0).then(|| (r, first.then(t)))
+            }
+            None => Some((i, t)),
+        }
+    }
+
+    /// The refresh step of the run: its maps listed once each.
+    fn images(self) -> Refresh<V> {
+        let mut maps: Vec<Transform<V>> = Vec::new();
+        let from = self
+            .roots
+            .into_iter()
+            .map(|(i, t)| {
+                let k = maps.iter().position(|m| *m == t).unwrap_or_else(|| {
+                    maps.push(t);
+                    maps.len() - 1
+                });
+                (i, k as u32)
+            })
+            .collect();
+        Refresh::Images {
+            start: self.start,
+            from,
+            maps,
+        }
+    }
+}
+
+/// The refresh steps of `links` (in order, as `make_ghosts` made them).
+fn refresh_plan<V: Vector>(links: &[Link<V>]) -> Vec<Refresh<V>> {
+    let mut plan = Vec::new();
+    let mut run: Option<Run<V>> = None;
+    for (k, link) in links.iter().enumerate() {
+        if !link.local {
+            plan.extend(run.take().map(Run::images));
+            plan.push(Refresh::Exchange(k));
+            continue;
+        }
+        let merged = run.as_ref().and_then(|r| {
+            link.send
+                .iter()
+                .map(|&(i, t)| r.root(i, t))
+                .collect::<Option<Vec<_>>>()
+        });
+        match (merged, run.as_mut()) {
+            (Some(roots), Some(r)) => r.roots.extend(roots),
+            _ => {
+                plan.extend(run.take().map(Run::images));
+                run = Some(Run {
+                    start: link.recv.start,
+                    roots: link.send.clone(),
+                });
+            }
+        }
+    }
+    plan.extend(run.take().map(Run::images));
+    plan
+}
+
 /// The halo of the sub-domain [lower, upper] of the global box, with the given faces, for the
 /// particles of species `P`.
 pub struct FaceHalo<V: Vector, T: Transport, P: Species<V> = Particle<V>> {
@@ -63,6 +158,8 @@ pub struct FaceHalo<V: Vector, T: Transport, P: Species<V> = Particle<V>> {
     /// `faces[d][0]` beyond the lower face along axis d, `faces[d][1]` beyond the upper face.
     faces: Vec<[Face<V>; 2]>,
     links: Vec<Link<V>>,
+    /// The ghost refresh of the last `make_ghosts`, in the order it runs.
+    refresh: Vec<Refresh<V>>,
     packed: Vec<P>,
     ghost_send: Vec<P::Ghost>,
     ghost_recv: Vec<P::Ghost>,
@@ -87,6 +184,7 @@ impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
             global,
             faces,
             links: Vec::new(),
+            refresh: Vec::new(),
             packed: Vec::new(),
             ghost_send: Vec::new(),
             ghost_recv: Vec::new(),
@@ -98,6 +196,12 @@ impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
     /// Number of ghosts currently held.
     pub fn num_ghosts(&self) -> usize {
         self.links.iter().map(|l| l.recv.len()).sum()
+    }
+
+    /// The number of steps of a ghost refresh (each a pass, or an exchange with other ranks).
+    #[cfg(test)]
+    pub(crate) fn refresh_steps(&self) -> usize {
+        self.refresh.len()
     }
 
     /// Carry out `link`: the images of its send list, made from `particles` as they are now,
@@ -120,42 +224,71 @@ impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
     }
 }
 
-/// Where a ghost refresh reads each owner's ghost state and writes each ghost's.
-trait GhostSlots<G>: Sync {
-    fn state(&self, i: usize) -> G;
+/// Where a ghost refresh reads each owner's ghost state and writes each ghost's: an array of
+/// slots in the particles' order, each holding a ghost state `G` (a particle, or the state
+/// alone).
+trait GhostSlots<G: Send + Sync>: Sync {
+    type Slot: Send + Sync;
+    fn slots(&self) -> &[Self::Slot];
+    fn slots_mut(&mut self) -> &mut [Self::Slot];
+    /// The ghost state a slot holds.
+    fn get(slot: &Self::Slot) -> G;
+    /// Set the ghost state of a slot.
+    fn set(slot: &mut Self::Slot, g: &G);
+
+    #[inline(always)]
+    fn state(&self, i: usize) -> G {
+        Self::get(&self.slots()[i])
+    }
     /// Set the ghost states of `range` to `states`, in parallel.
-    fn set_states(&mut self, range: Range<usize>, states: &[G]);
-    /// Set the ghost states of `range` to those of their owners `send` (each before `range`:
-    /// owned, or a ghost of an earlier link) mapped through the face, in parallel: a link
-    /// within this rank, in one pass and without a buffer.
-    fn map_states<V: Vector>(&mut self, send: &[(u32, Transform<V>)], range: Range<usize>)
-    where
-        G: Fields<V>;
+    fn set_states(&mut self, range: Range<usize>, states: &[G]) {
+        self.slots_mut()[range]
+            .par_iter_mut()
+            .zip(states.par_iter())
+            .for_each(|(p, g)| Self::set(p, g));
+    }
+    /// Set the ghost states of `range` to those of their roots `from` (each before `range`:
+    /// owned, or a ghost of an earlier step) mapped through their `maps`, in parallel: images
+    /// made within this rank, in one pass and without a buffer.
+    fn map_states<V: Vector>(
+        &mut self,
+        from: &[(u32, u32)],
+        maps: &[Transform<V>],
+        range: Range<usize>,
+    ) where
+        G: Fields<V>,
+    {
+        let (owners, ghosts) = self.slots_mut().split_at_mut(range.start);
+        ghosts[..range.len()]
+            .par_iter_mut()
+            .zip(from.par_iter())
+            .for_each(|(g, &(i, k))| {
+                Self::set(
+                    g,
+                    &Self::get(&owners[i as usize]).transformed(&maps[k as usize]),
+                )
+            });
+    }
 }
 
 /// The particles themselves.
 struct Whole<'a, V, P>(&'a mut [P], std::marker::PhantomData<V>);
 
 impl<V: Vector, P: Species<V>> GhostSlots<P::Ghost> for Whole<'_, V, P> {
+    type Slot = P;
+    fn slots(&self) -> &[P] {
+        self.0
+    }
+    fn slots_mut(&mut self) -> &mut [P] {
+        self.0
+    }
     #[inline(always)]
-    fn state(&self, i: usize) -> P::Ghost {
-        self.0[i].ghost()
+    fn get(p: &P) -> P::Ghost {
+        p.ghost()
     }
-    fn set_states(&mut self, range: Range<usize>, states: &[P::Ghost]) {
-        self.0[range]
-            .par_iter_mut()
-            .zip(states.par_iter())
-            .for_each(|(p, g)| p.set_ghost(g));
-    }
-    fn map_states<W: Vector>(&mut self, send: &[(u32, Transform<W>)], range: Range<usize>)
-    where
-        P::Ghost: Fields<W>,
-    {
-        let (owners, ghosts) = self.0.split_at_mut(range.start);
-        ghosts[..range.len()]
-            .par_iter_mut()
-            .zip(send.par_iter())
-            .for_each(|(p, (i, t))| p.set_ghost(&owners[*i as usize].ghost().transformed(t)));
+    #[inline(always)]
+    fn set(p: &mut P, g: &P::Ghost) {
+        p.set_ghost(g)
     }
 }
 
@@ -163,49 +296,43 @@ impl<V: Vector, P: Species<V>> GhostSlots<P::Ghost> for Whole<'_, V, P> {
 struct States<'a, G>(&'a mut [G]);
 
 impl<G: Copy + Send + Sync> GhostSlots<G> for States<'_, G> {
+    type Slot = G;
+    fn slots(&self) -> &[G] {
+        self.0
+    }
+    fn slots_mut(&mut self) -> &mut [G] {
+        self.0
+    }
     #[inline(always)]
-    fn state(&self, i: usize) -> G {
-        self.0[i]
+    fn get(g: &G) -> G {
+        *g
     }
-    fn set_states(&mut self, range: Range<usize>, states: &[G]) {
-        self.0[range]
-            .par_iter_mut()
-            .zip(states.par_iter())
-            .for_each(|(p, g)| *p = *g);
-    }
-    fn map_states<V: Vector>(&mut self, send: &[(u32, Transform<V>)], range: Range<usize>)
-    where
-        G: Fields<V>,
-    {
-        let (owners, ghosts) = self.0.split_at_mut(range.start);
-        ghosts[..range.len()]
-            .par_iter_mut()
-            .zip(send.par_iter())
-            .for_each(|(g, (i, t))| *g = owners[*i as usize].transformed(t));
+    #[inline(always)]
+    fn set(slot: &mut G, g: &G) {
+        *slot = *g
     }
 }
 
-/// Replay the ghost lists of the last `make_ghosts` of `links`, link by link in the same order:
-/// each ghost slot takes its owner's state mapped through the face (ghosts of ghosts are
-/// refreshed after the ghosts they copy), with `send` and `arrived` as the buffers of the links
-/// to other ranks.
+/// Replay the ghost refresh `plan` of the last `make_ghosts` of `links`, step by step in order:
+/// each ghost slot takes its owner's state mapped through the face (ghosts of ghosts after the
+/// ghosts they copy, or from their roots in one pass, see [`Refresh`]), with `send` and
+/// `arrived` as the buffers of the links to other ranks.
 fn replay<V: Vector, T: Transport, G: Fields<V>>(
     transport: &T,
     links: &[Link<V>],
+    plan: &[Refresh<V>],
     slots: &mut impl GhostSlots<G>,
     send: &mut Vec<G>,
     arrived: &mut Vec<G>,
 ) {
-    for link in links {
-        if link.local {
-            assert_eq!(
-                link.send.len(),
-                link.recv.len(),
-                "a ghost list changed between rebuilds"
-            );
-            slots.map_states(&link.send, link.recv.clone());
-            continue;
-        }
+    for step in plan {
+        let link = match step {
+            Refresh::Images { start, from, maps } => {
+                slots.map_states(from, maps, *start..*start + from.len());
+                continue;
+            }
+            Refresh::Exchange(k) => &links[*k],
+        };
         send.clear();
         let owners = &*slots;
         send.par_extend(
@@ -252,6 +379,7 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
         time: f64,
     ) -> Result<Vec<u64>, SimError> {
         self.links.clear();
+        self.refresh.clear();
         let mut error = None;
         let mut removed = Vec::new();
         let mut leaving: [Vec<P>; 2] = [Vec::new(), Vec::new()];
@@ -399,12 +527,20 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
                 self.links.push(link);
             }
         }
+        self.refresh = refresh_plan(&self.links);
     }
 
     fn sync_ghosts(&mut self, particles: &mut [P]) {
         let slots = &mut Whole(particles, std::marker::PhantomData);
         let (send, recv) = (&mut self.ghost_send, &mut self.ghost_recv);
-        replay(&self.transport, &self.links, slots, send, recv);
+        replay(
+            &self.transport,
+            &self.links,
+            &self.refresh,
+            slots,
+            send,
+            recv,
+        );
     }
 
     fn sync_states(&mut self, states: &mut [P::Ghost]) {
@@ -412,6 +548,7 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
         replay(
             &self.transport,
             &self.links,
+            &self.refresh,
             &mut States(states),
             send,
             recv,
@@ -423,6 +560,7 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
         replay(
             &self.transport,
             &self.links,
+            &self.refresh,
             &mut States(values),
             send,
             recv,

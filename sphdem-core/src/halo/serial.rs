@@ -104,6 +104,65 @@ mod tests {
         }
     }
 
+    /// Owners near the corners and edges of the unit square, moved by `shift` (within the box)
+    /// and given velocity and density `shift` sets apart.
+    fn owners(shift: f64) -> Vec<Particle<DVec2>> {
+        let at = [
+            (0.02, 0.03),
+            (0.97, 0.01),
+            (0.05, 0.96),
+            (0.99, 0.98),
+            (0.5, 0.04),
+        ];
+        at.iter()
+            .enumerate()
+            .map(|(k, &(x, y))| {
+                let mut p = particle(x + shift, y - shift);
+                p.tag = k as u64 + 1;
+                p.v += DVec2::new(shift, -3.0 * shift);
+                p.dens += 100.0 * shift;
+                p
+            })
+            .collect()
+    }
+
+    /// The ghosts refreshed from moved owners are bit for bit those made afresh from them: the
+    /// images of one rank are refreshed in one pass through composed maps (edge and corner
+    /// images included), and where two maps jump the density, in steps.
+    fn refresh_matches_fresh_images(b: Boundaries<DVec2>, steps: usize) {
+        let mut halo = SerialHalo::new(b.clone());
+        let mut ps = owners(0.0);
+        halo.make_ghosts(&mut ps, 0.1);
+        assert_eq!(halo.refresh_steps(), steps);
+        let n = owners(0.0).len();
+        assert!(ps.len() > n + 4, "corner images are made");
+        ps[..n].copy_from_slice(&owners(0.004));
+        halo.sync_ghosts(&mut ps);
+        let mut fresh = owners(0.004);
+        SerialHalo::new(b).make_ghosts(&mut fresh, 0.1);
+        assert!(ps == fresh, "{ps:?}\n{fresh:?}");
+        // the ghost states alone, refreshed the same way
+        let mut states: Vec<Particle<DVec2>> = owners(0.0);
+        halo.make_ghosts(&mut states, 0.1);
+        states[..n].copy_from_slice(&owners(0.004));
+        halo.sync_states(&mut states);
+        assert!(states == fresh);
+    }
+
+    #[test]
+    fn periodic_and_mirror_images_refresh_in_one_pass_as_made_afresh() {
+        // periodic in x (with DENS_DROP) and y: one pass
+        refresh_matches_fresh_images(bounds([true, true, false], [0; 6]), 1);
+        // periodic in x, no-slip mirrors in y: one pass
+        refresh_matches_fresh_images(bounds([true, false, false], [0, 0, 2, 2, 0, 0]), 1);
+        // a density jump on both axes: the corner images wait for the x images
+        let both = Boundaries {
+            dens_drop: [5.0, 3.0, 0.0],
+            ..bounds([true, true, false], [0; 6])
+        };
+        refresh_matches_fresh_images(both, 2);
+    }
+
     #[test]
     fn mirror_walls_flip_normal_or_whole_velocity() {
         let mut halo = SerialHalo::new(bounds([false; 3], [1, 0, 2, 0, 0, 0]));
