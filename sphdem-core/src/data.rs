@@ -512,9 +512,9 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         self.n_local = self.particles.len();
         let hmax_local = self
             .particles
-            .iter()
+            .par_iter()
             .map(|p| p.smoothing_length())
-            .fold(f64::MIN_POSITIVE, f64::max);
+            .reduce(|| f64::MIN_POSITIVE, f64::max);
         let hmax = -self.halo.min_all(-hmax_local);
         self.h_build = hmax;
         self.skin = 0.2 * self.support * hmax;
@@ -567,7 +567,7 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
             .build(&self.grid, self.n_local, |i| ps[i].position(), reach);
         self.r_build.clear();
         self.r_build
-            .extend(ps[..self.n_local].iter().map(|p| p.position()));
+            .par_extend(ps[..self.n_local].par_iter().map(|p| p.position()));
         Ok(())
     }
 }

@@ -2,7 +2,7 @@
 //!
 //! Space is cut into cubic cells whose side is the list radius, anchored at the origin (so a
 //! position is in the same cell on every rank). Every particle (local or ghost) gets an
-//! [`Entry`] (position, h, index) in one array sorted by cell with a counting sort, so the
+//! [`Entry`] (position, h, index, cell) in one array sorted by cell with a counting sort, so the
 //! candidates of a particle are the 3^d surrounding cells and, because cells are numbered with x
 //! fastest, the three cells of each x-row are one contiguous slice: 1 slice in 1D, 3 in 2D, 9 in 3D.
 //! From the grid, [`VerletLists`] keep for each particle the others within the kernel support plus
@@ -13,6 +13,7 @@
 
 use crate::lanes::{F64x2, Lanes, PairVector, Real};
 use crate::vector::Vector;
+use rayon::prelude::*;
 
 /// What the grid stores for each particle: read sequentially in the pair loops.
 #[derive(Copy, Clone, Debug, Default)]
@@ -23,6 +24,8 @@ pub struct Entry<V: Vector> {
     pub h: f64,
     /// Index of the particle in the particle array.
     pub index: u32,
+    /// The linear index of its cell (in the padding after `index`).
+    pub cell: u32,
 }
 
 /// A regular grid of cells over a box, with entries sorted by cell. Cells are anchored at the
@@ -36,7 +39,8 @@ pub struct CellGrid<V: Vector> {
     dims: [usize; 3],
     cell_start: Vec<u32>,
     entries: Vec<Entry<V>>,
-    cell_of: Vec<u32>,
+    /// The entries in the order of the points, before the counting sort.
+    unsorted: Vec<Entry<V>>,
 }
 
 impl<V: Vector> CellGrid<V> {
@@ -82,39 +86,44 @@ impl<V: Vector> CellGrid<V> {
     }
 
     /// Fill the grid with `n` points, `point(i) = (r, h)`, by counting sort on the cell index
-    /// (stable: points in one cell keep their order). Allocates only when the number of points or
-    /// cells grows.
-    pub fn fill(&mut self, n: usize, point: impl Fn(usize) -> (V, f64)) {
+    /// (stable: points in one cell keep their order): the points and their cells in parallel,
+    /// then the count and the placement in one pass each. Allocates only when the number of
+    /// points or cells grows.
+    pub fn fill(&mut self, n: usize, point: impl Fn(usize) -> (V, f64) + Sync) {
         let ncell = self.num_cells();
+        let mut unsorted = std::mem::take(&mut self.unsorted);
+        unsorted.clear();
+        unsorted.par_extend((0..n).into_par_iter().map(|i| {
+            let (r, h) = point(i);
+            let cell = self.cell_index(r) as u32;
+            Entry {
+                r,
+                h,
+                index: i as u32,
+                cell,
+            }
+        }));
         self.cell_start.clear();
         self.cell_start.resize(ncell + 1, 0);
-        self.cell_of.clear();
-        for i in 0..n {
-            let c = self.cell_index(point(i).0);
-            self.cell_of.push(c as u32);
-            self.cell_start[c + 1] += 1;
+        for e in &unsorted {
+            self.cell_start[e.cell as usize + 1] += 1;
         }
         for c in 0..ncell {
             self.cell_start[c + 1] += self.cell_start[c];
         }
         self.entries.clear();
-        self.entries.resize(self.cell_of.len(), Entry::default());
+        self.entries.resize(n, Entry::default());
         // cell_start[c] is used as the write cursor of cell c, then restored.
-        for i in 0..n {
-            let (r, h) = point(i);
-            let c = self.cell_of[i] as usize;
-            let slot = self.cell_start[c] as usize;
-            self.entries[slot] = Entry {
-                r,
-                h,
-                index: i as u32,
-            };
-            self.cell_start[c] += 1;
+        for e in &unsorted {
+            let slot = &mut self.cell_start[e.cell as usize];
+            self.entries[*slot as usize] = *e;
+            *slot += 1;
         }
         for c in (1..=ncell).rev() {
             self.cell_start[c] = self.cell_start[c - 1];
         }
         self.cell_start[0] = 0;
+        self.unsorted = unsorted;
     }
 
     /// The entries in cell order.
@@ -123,14 +132,12 @@ impl<V: Vector> CellGrid<V> {
     }
 
     /// Order the entries within each cell by `key(index)`, so the cell order no longer depends on
-    /// the order the points were given in.
-    pub fn sort_within_cells<K: Ord>(&mut self, key: impl Fn(u32) -> K) {
-        for c in 0..self.num_cells() {
-            let (a, b) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
-            if b - a > 1 {
-                self.entries[a..b].sort_unstable_by_key(|e| key(e.index));
-            }
-        }
+    /// the order the points were given in (the cells in parallel).
+    pub fn sort_within_cells<K: Ord>(&mut self, key: impl Fn(u32) -> K + Sync) {
+        self.entries
+            .par_chunk_by_mut(|a, b| a.cell == b.cell)
+            .filter(|cell| cell.len() > 1)
+            .for_each(|cell| cell.sort_unstable_by_key(|e| key(e.index)));
     }
 
     /// The (at most 9) contiguous slices of `entries` covering the 3^d cells around `r`.
@@ -256,7 +263,6 @@ impl VerletLists {
         out: &mut [T],
         f: impl Fn(usize, &mut Vec<u32>) -> T + Sync,
     ) {
-        use rayon::prelude::*;
         let n = out.len();
         self.ends.clear();
         self.ends.resize(n, 0);
@@ -617,7 +623,6 @@ where
     Q: Located<V> + Sync,
     V: Vector,
 {
-    use rayon::prelude::*;
     let half_skin = 0.5 * skin * support;
     let held = |(a, b): (&P, &Q)| point_still_near(a, b, support, half_skin);
     // in pieces, each tested in a plain loop: rayon's `all` over single points checks a shared
@@ -658,7 +663,6 @@ fn point_still_near<P: Located<V>, Q: Located<V>, V: Vector>(
 /// may skip reading h_b (`EQUAL_H`). Points at infinity (those packed out of a sum) are never
 /// neighbours nor in the near lists, so their h does not count.
 pub fn equal_smoothing_lengths<P: Located<V> + Sync, V: Vector>(points: &[P]) -> bool {
-    use rayon::prelude::*;
     let finite_h = |p: &P| p.position().is_finite().then(|| p.smoothing_length());
     let Some(h0) = points.iter().find_map(finite_h) else {
         return true;

@@ -209,9 +209,9 @@ impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
     fn transfer(&mut self, link: &Link<V>, particles: &[P], arrived: &mut Vec<P>) {
         let mut packed = std::mem::take(&mut self.packed);
         packed.clear();
-        packed.extend(
+        packed.par_extend(
             link.send
-                .iter()
+                .par_iter()
                 .map(|(i, t)| particles[*i as usize].transformed(t)),
         );
         if link.local {
@@ -485,6 +485,7 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
                 };
                 let list = |t: Transform<V>| -> Vec<(u32, Transform<V>)> {
                     (0..count)
+                        .into_par_iter()
                         .filter(|&i| near(particles[i].position().get(d)))
                         .map(|i| (i as u32, t))
                         .collect()
