@@ -269,15 +269,10 @@ impl<'a> ContactSum<'a> {
 
     /// Store the sum: the grain's accelerations (a moving grain only) with gravity and its
     /// contact count (the slots of the new history beyond it are stale, never read). Returns
-    /// the accelerations (F/m + g, T/I; those the grain has if it does not move), and true if
-    /// it touches more bodies than the history holds (with friction).
+    /// the accelerations (F/m + g, T/I; those the grain has if it does not move), and the
+    /// number of bodies it touches.
     #[inline(always)]
-    fn finish<S: DemScheme>(
-        self,
-        motion: &mut DemMotion,
-        body: &Body,
-        gravity: DVec3,
-    ) -> (Accelerations, bool) {
+    fn finish(self, motion: &mut DemMotion, body: &Body, gravity: DVec3) -> (Accelerations, u32) {
         let a = if body.iam == Kind::Dem {
             let a = Accelerations {
                 f: self.force * body.inv_mass + gravity,
@@ -289,7 +284,7 @@ impl<'a> ContactSum<'a> {
             Accelerations::of(motion)
         };
         *self.count = self.contacts as u32;
-        (a, S::FRICTION && self.contacts > MAX_CONTACTS)
+        (a, self.contacts as u32)
     }
 }
 
@@ -916,7 +911,7 @@ impl<S: DemScheme> DemSimulation<S> {
             w.near.lists(),
         );
         let n = w.contacts.len();
-        let (overflow, sound) = w.motion[..n]
+        let (most, sound) = w.motion[..n]
             .par_iter_mut()
             .zip(w.contacts.par_iter_mut())
             .zip(w.history.par_iter().zip(w.next.par_iter_mut()))
@@ -952,22 +947,16 @@ impl<S: DemScheme> DemSimulation<S> {
                     let tag = PARTICLE_WALL_TAG;
                     sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
                 }
-                let (acc, overflow) = sum.finish::<S>(motion, &bodies[i], gravity);
+                let (acc, touching) = sum.finish(motion, &bodies[i], gravity);
                 let sound = !kick || second_half_kick::<S>(motion, acc, &bodies[i], fluid, i, half);
-                let overflow = overflow.then_some(i);
-                (overflow, sound)
+                (touching, sound)
             })
-            .reduce(
-                || (None, true),
-                |(o1, s1), (o2, s2)| {
-                    let first = match (o1, o2) {
-                        (Some(i), Some(j)) => Some(i.min(j)),
-                        (i, j) => i.or(j),
-                    };
-                    (first, s1 && s2)
-                },
-            );
+            .reduce(|| (0, true), |(c1, s1), (c2, s2)| (c1.max(c2), s1 && s2));
         std::mem::swap(&mut w.history, &mut w.next);
+        // the first grain that touches more bodies than its history holds (with friction)
+        let overflow = (S::FRICTION && most as usize > MAX_CONTACTS)
+            .then(|| w.contacts.iter().position(|&c| c as usize > MAX_CONTACTS))
+            .flatten();
         let local = match overflow {
             Some(i) => Err(SimError::BlowUp {
                 step: self.data.globals.step,
@@ -1041,7 +1030,7 @@ fn kick_acceleration<S: DemScheme>(f: DVec3, fluid: &[DVec3], i: usize) -> DVec3
 
 /// The second half kick of owned grain `i` of accelerations `a` (a moving one:
 /// v ← v + (Δt/2)(a + a_fluid), ω ← ω + (Δt/2) α, `half` = Δt/2). Returns true if its motion is
-/// finite.
+/// finite (false also for a motion of components near f64::MAX: the caller then checks).
 #[inline(always)]
 fn second_half_kick<S: DemScheme>(
     m: &mut DemMotion,
@@ -1055,5 +1044,7 @@ fn second_half_kick<S: DemScheme>(
         m.v += kick_acceleration::<S>(a.f, fluid, i) * half;
         m.omega += a.torque * half;
     }
-    m.r.is_finite() && m.v.is_finite() && m.omega.is_finite() && a.f.is_finite()
+    // one test of the sum: a NaN or an infinity among the terms makes it NaN or infinite (it
+    // can overflow only where a term is near f64::MAX, and a false alarm costs a check only)
+    (m.r + m.v + m.omega + a.f).element_sum().is_finite()
 }
