@@ -1,7 +1,8 @@
 //! The seed's DEM switches, each with the effect it must have: `FIXED_DEM` (no grain moves),
 //! `NO_DEM_CONTACTS` (grains pass through each other, walls still act), `DEM_BLOCK` (every grain
-//! moves with the mean acceleration, as one rigid block); and the sub-steps of the DEM stage
-//! inside a longer (fluid) interval.
+//! moves with the mean acceleration, as one rigid block); the sub-steps of the DEM stage
+//! inside a longer (fluid) interval; and a grain whose motion turns non-finite, named by the
+//! step's finiteness test whether the second half kick runs inside the contact sum or after it.
 
 use glam::DVec3;
 use sphdem_core::dem::contact::{Coulomb, Linear, RollingResistance};
@@ -9,7 +10,7 @@ use sphdem_core::dem::params::DemParams;
 use sphdem_core::dem::particle::DemParticle;
 use sphdem_core::dem::restitution::spring_dashpot;
 use sphdem_core::dem::scheme::DemScheme;
-use sphdem_core::dem::simulation::DemSimulation;
+use sphdem_core::dem::simulation::{DemHooks, DemSimulation, Grains};
 use sphdem_core::dem::wall::Wall;
 use sphdem_core::prelude::*;
 
@@ -150,4 +151,58 @@ fn sub_steps_inside_a_fluid_step_never_exceed_the_dem_step() {
         b.step(&mut NoHooks).unwrap();
     }
     assert_eq!(grain(&a, 1).r, grain(&b, 1).r);
+}
+
+/// Makes grain 1's ω (or, `AFTER_FORCES`, its v) NaN at step 20: after the step, where the
+/// second half kick runs inside the contact sum (`FUSED`), or after the forces, where it runs
+/// in a pass of its own.
+struct Poison<const FUSED: bool>;
+
+impl<const FUSED: bool> Poison<FUSED> {
+    fn poison(grains: Grains<'_>, what: impl Fn(&mut sphdem_core::dem::particle::DemMotion)) {
+        if grains.globals.step == 20 {
+            let i = grains.bodies.iter().position(|b| b.tag == 1).unwrap();
+            what(&mut grains.motion[i]);
+        }
+    }
+}
+
+impl<const FUSED: bool> DemHooks for Poison<FUSED> {
+    const AFTER_FORCES: bool = !FUSED;
+    fn after_forces(&mut self, grains: Grains<'_>) {
+        Self::poison(grains, |m| m.v.y = f64::NAN);
+    }
+    fn after_step(&mut self, grains: Grains<'_>) {
+        if FUSED {
+            Self::poison(grains, |m| m.omega.x = f64::NAN);
+        }
+    }
+}
+
+/// The error of the first of 100 steps that fails, and the step it failed at.
+fn first_failure<H: DemHooks>(mut hooks: H) -> (SimError, u64) {
+    let mut s = sim::<Plain>();
+    for _ in 0..100 {
+        if let Err(e) = s.step(&mut hooks) {
+            return (e, s.data.globals.step);
+        }
+    }
+    panic!("the poisoned grain was not reported in 100 steps");
+}
+
+#[test]
+fn a_grain_whose_motion_turns_non_finite_is_named() {
+    for (e, step) in [
+        first_failure(Poison::<true>),
+        first_failure(Poison::<false>),
+    ] {
+        match e {
+            SimError::BlowUp { tag, what, .. } => {
+                assert_eq!(tag, 1, "{what}");
+                assert!(what.contains("NaN"), "{what}");
+            }
+            other => panic!("expected a blow-up naming grain 1, got: {other}"),
+        }
+        assert!(step <= 21, "reported only at step {step}");
+    }
 }
