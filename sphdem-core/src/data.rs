@@ -6,7 +6,7 @@
 use crate::error::SimError;
 use crate::globals::Globals;
 use crate::halo::Halo;
-use crate::neighbours::{CellGrid, Located, Neighbours, VerletLists};
+use crate::neighbours::{CellGrid, Located, Neighbours, Sweep, VerletLists};
 use crate::particle::Particle;
 use crate::species::Species;
 use crate::vector::Vector;
@@ -304,26 +304,28 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         F: Fn(usize, &Q, Neighbours<'_, Q, V>) -> T + Sync,
     {
         out.clear();
-        out.par_extend(
-            packed[..self.n_local]
-                .par_iter()
-                .enumerate()
-                .map(|(i, a)| f(i, a, self.neighbours_in(lists, packed, i))),
-        );
+        let sweep = self.packed_sweep(lists, packed);
+        out.par_extend(packed[..self.n_local].par_iter().enumerate().map(|(i, a)| {
+            f(
+                i,
+                a,
+                sweep.neighbours(i, a.position(), a.smoothing_length()),
+            )
+        }));
     }
 
-    /// The neighbours of entry `i` (a local particle) of `packed`, an array with one entry per
-    /// particle in the order of [`ParticleData::all`] (e.g. filled by [`ParticleData::pack`]),
-    /// among its candidates in `lists` (the Verlet lists, or near lists built from them over
-    /// `packed`): for sweeps that write their own arrays rather than an output per particle.
-    #[inline(always)]
-    pub fn packed_neighbours<'a, Q: Located<V>>(
-        &'a self,
-        lists: &'a VerletLists,
-        packed: &'a [Q],
-        i: usize,
-    ) -> Neighbours<'a, Q, V> {
-        self.neighbours_in(lists, packed, i)
+    /// The neighbour lookup of a sweep over `packed`, an array with one entry per particle in
+    /// the order of [`ParticleData::all`] (e.g. filled by [`ParticleData::pack`]), through
+    /// `lists` (the Verlet lists, or near lists built from them over `packed`): for sweeps that
+    /// write their own arrays rather than an output per particle. Panics unless `packed` has
+    /// one entry per particle.
+    pub fn packed_sweep<'a, Q>(&self, lists: &'a VerletLists, packed: &'a [Q]) -> Sweep<'a, Q> {
+        assert_eq!(
+            packed.len(),
+            self.particles.len(),
+            "one packed entry per particle"
+        );
+        Sweep::new(lists, packed, self.support)
     }
 
     /// The kernel support radius in units of the reach length h: a pair are neighbours within
@@ -367,30 +369,6 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
     /// than `moved` since (agreed over the ranks by the caller): 2·moved below the Verlet skin.
     pub fn lists_hold(&self, moved: f64) -> bool {
         self.r_build.len() == self.n_local && 2.0 * moved < self.skin
-    }
-
-    /// The neighbours of packed entry `i` among its candidates in `lists`.
-    #[inline(always)]
-    fn neighbours_in<'a, Q: Located<V>>(
-        &self,
-        lists: &'a VerletLists,
-        packed: &'a [Q],
-        i: usize,
-    ) -> Neighbours<'a, Q, V> {
-        assert_eq!(
-            packed.len(),
-            self.particles.len(),
-            "one packed entry per particle"
-        );
-        let a = &packed[i];
-        Neighbours::new(
-            lists,
-            i,
-            packed,
-            a.position(),
-            a.smoothing_length(),
-            self.support,
-        )
     }
 
     /// Apply `f` to every particle, ghosts included (for purely local updates such as the

@@ -210,12 +210,11 @@ pub trait Located<V: Vector> {
 
 /// Verlet lists: for each particle, the indices of its candidate neighbours (a superset of its
 /// neighbours), all below `points`. They are kept in pieces of [`PIECE`] consecutive particles,
-/// each built by one task: the list of particle i is `pieces[i / PIECE][s..ends[i]]`, s being the
-/// end of the previous particle of the same piece (0 for the first), so a parallel build needs no
-/// join.
+/// each built by one task: the list of particle i is `pieces[i / PIECE][s..e]` with
+/// `[s, e] = spans[i]`, so a parallel build needs no join, and a lookup reads one span.
 #[derive(Clone, Debug, Default)]
 pub struct VerletLists {
-    ends: Vec<u32>,
+    spans: Vec<[u32; 2]>,
     pieces: Vec<Vec<u32>>,
     /// The number of points the lists index: every index is below it.
     points: usize,
@@ -264,18 +263,19 @@ impl VerletLists {
         f: impl Fn(usize, &mut Vec<u32>) -> T + Sync,
     ) {
         let n = out.len();
-        self.ends.clear();
-        self.ends.resize(n, 0);
+        self.spans.clear();
+        self.spans.resize(n, [0, 0]);
         self.pieces.resize_with(n.div_ceil(PIECE), Vec::new);
         out.par_chunks_mut(PIECE)
-            .zip(self.ends.par_chunks_mut(PIECE))
+            .zip(self.spans.par_chunks_mut(PIECE))
             .zip(self.pieces.par_iter_mut())
             .enumerate()
-            .for_each(|(c, ((out, ends), piece))| {
+            .for_each(|(c, ((out, spans), piece))| {
                 piece.clear();
-                for (k, (o, end)) in out.iter_mut().zip(ends).enumerate() {
+                for (k, (o, span)) in out.iter_mut().zip(spans).enumerate() {
+                    let start = piece.len() as u32;
                     *o = f(c * PIECE + k, piece);
-                    *end = piece.len() as u32;
+                    *span = [start, piece.len() as u32];
                 }
             });
         self.points = points;
@@ -341,9 +341,8 @@ impl VerletLists {
     /// The candidates of particle i.
     #[inline(always)]
     pub fn of(&self, i: usize) -> &[u32] {
-        let (piece, k) = (i / PIECE, i % PIECE);
-        let start = if k == 0 { 0 } else { self.ends[i - 1] };
-        &self.pieces[piece][start as usize..self.ends[i] as usize]
+        let [start, end] = self.spans[i];
+        &self.pieces[i / PIECE][start as usize..end as usize]
     }
 }
 
@@ -359,7 +358,7 @@ pub struct Neighbours<'a, P, V: Vector> {
 
 impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     /// The neighbours of particle `i`, at `r` with smoothing length `h`, among its candidates in
-    /// `lists`, which index into `particles`.
+    /// `lists`, which index into `particles` (one particle's [`Sweep::neighbours`]).
     ///
     /// Panics unless `particles` holds every point the lists were built from, which is what lets
     /// the sweeps read candidates without a bounds check.
@@ -372,18 +371,51 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
         h: f64,
         support: f64,
     ) -> Self {
+        Sweep::new(lists, particles, support).neighbours(i, r, h)
+    }
+}
+
+/// The neighbour lookup of one sweep: `lists` over `particles`, checked once for the sweep
+/// (the particles hold every point the lists index), so that each particle's lookup reads its
+/// candidates without a check of its own.
+#[derive(Copy, Clone)]
+pub struct Sweep<'a, P> {
+    lists: &'a VerletLists,
+    particles: &'a [P],
+    support2: f64,
+}
+
+impl<'a, P> Sweep<'a, P> {
+    /// The lookup of `lists` over `particles` with the support radius `support` (in units of
+    /// the reach length h). Panics unless `particles` holds every point the lists were built
+    /// from.
+    pub fn new(lists: &'a VerletLists, particles: &'a [P], support: f64) -> Self {
         assert!(
             particles.len() >= lists.points,
             "the neighbour lists index {} points, but only {} are given",
             lists.points,
             particles.len()
         );
-        Neighbours {
-            candidates: lists.of(i).iter(),
+        Sweep {
+            lists,
             particles,
+            support2: support * support,
+        }
+    }
+
+    /// The neighbours of particle `i`, at `r` with smoothing length `h`, among its candidates:
+    /// every candidate b with |r_ab| < support·max(h, h_b).
+    #[inline(always)]
+    pub fn neighbours<V: Vector>(&self, i: usize, r: V, h: f64) -> Neighbours<'a, P, V>
+    where
+        P: Located<V>,
+    {
+        Neighbours {
+            candidates: self.lists.of(i).iter(),
+            particles: self.particles,
             r,
             h,
-            support2: support * support,
+            support2: self.support2,
         }
     }
 }
@@ -452,6 +484,13 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
                 }
             })
         });
+    }
+
+    /// Whether any candidate is left (a particle with none skips its whole pair loop, the
+    /// set-up of its terms included).
+    #[inline(always)]
+    pub fn has_candidates(&self) -> bool {
+        !self.candidates.as_slice().is_empty()
     }
 
     /// Call `f` with every candidate, unfiltered, two at a time side by side: ([b, b'], r_ab in

@@ -860,7 +860,7 @@ impl<S: DemScheme> DemSimulation<S> {
             .par_iter_mut()
             .zip(bodies.par_iter().zip(w.predicted[..n].par_iter_mut()))
             .enumerate()
-            .map(|(i, (m, (b, p)))| {
+            .map(move |(i, (m, (b, p)))| {
                 if !S::FIXED_DEM && b.iam == Kind::Dem {
                     m.v += kick_acceleration::<S>(m.f, fluid, i) * half;
                     m.omega += m.torque * half;
@@ -911,16 +911,18 @@ impl<S: DemScheme> DemSimulation<S> {
             w.near.lists(),
         );
         let n = w.contacts.len();
+        let sweep = data.packed_sweep(near, predicted);
         let (most, sound) = w.motion[..n]
             .par_iter_mut()
             .zip(w.contacts.par_iter_mut())
             .zip(w.history.par_iter().zip(w.next.par_iter_mut()))
+            .zip(predicted[..n].par_iter().zip(bodies[..n].par_iter()))
             .enumerate()
-            .map(|(i, ((motion, count), (old, new)))| {
-                let a = predicted[i];
+            .map(move |(i, (((motion, count), (old, new)), (&a, body)))| {
                 let mut sum = ContactSum::new::<S>(count, old, new, a.radius);
-                if !S::NO_DEM_CONTACTS {
-                    for n in data.packed_neighbours(near, predicted, i) {
+                let neighbours = sweep.neighbours(i, a.r, a.radius);
+                if !S::NO_DEM_CONTACTS && neighbours.has_candidates() {
+                    for n in neighbours {
                         let b = n.p;
                         let c =
                             Contact::between(n.dr, a.radius, b.radius, a.v, b.v, a.omega, b.omega);
@@ -947,8 +949,8 @@ impl<S: DemScheme> DemSimulation<S> {
                     let tag = PARTICLE_WALL_TAG;
                     sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
                 }
-                let (acc, touching) = sum.finish(motion, &bodies[i], gravity);
-                let sound = !kick || second_half_kick::<S>(motion, acc, &bodies[i], fluid, i, half);
+                let (acc, touching) = sum.finish(motion, body, gravity);
+                let sound = !kick || second_half_kick::<S>(motion, acc, body, fluid, i, half);
                 (touching, sound)
             })
             .reduce(|| (0, true), |(c1, s1), (c2, s2)| (c1.max(c2), s1 && s2));
