@@ -24,7 +24,7 @@ use super::particle::{
 };
 use super::particle_walls::{ParticleWalls, WallParticle};
 use super::scheme::DemScheme;
-use super::wall::Wall;
+use super::wall::{in_band, Wall};
 use crate::data::ParticleData;
 use crate::error::SimError;
 use crate::globals::Globals;
@@ -139,6 +139,12 @@ struct Working {
     /// kernel radius and the Verlet skin (built at each check-out, so they hold until the next
     /// rebuild).
     wall_lists: VerletLists,
+    /// Each owned grain's declared walls (indices into the walls, in their order) that it can
+    /// reach before it has moved the Verlet skin ([`Wall::within_reach`]), built at each
+    /// check-out: a grain moves less than the skin from there before the next rebuild (half
+    /// of it from the rebuild's positions, which the check-out's are within half of), so the
+    /// contact sum visits these walls only and skips the same ones it skipped over all.
+    reachable_walls: VerletLists,
     /// Each owned grain's candidates of the Verlet lists within the near skin of contact range
     /// (built over the predicted states): the contact sum runs over these. A bed falling freely
     /// or resting on a loose lattice has Verlet candidates but nothing within the near skin, so
@@ -671,6 +677,13 @@ impl<S: DemScheme> DemSimulation<S> {
         w.next.resize(locals.len(), History::EMPTY);
         w.predicted
             .resize(self.data.all().len(), ContactState::default());
+        let (walls, margin) = (&self.walls, self.data.skin());
+        w.reachable_walls
+            .fill(walls.len(), &mut vec![(); locals.len()], |i, list| {
+                let g = &locals[i];
+                let reachable = walls.iter().map(|w| w.within_reach(g.r, g.radius, margin));
+                list.extend((0..).zip(reachable).filter(|&(_, r)| r).map(|(k, _)| k));
+            });
         if let Some(walls) = self
             .particle_walls
             .as_ref()
@@ -910,6 +923,7 @@ impl<S: DemScheme> DemSimulation<S> {
             &w.wall_lists,
             w.near.lists(),
         );
+        let reachable_walls = &w.reachable_walls;
         let n = w.contacts.len();
         let sweep = data.packed_sweep(near, predicted);
         let (most, sound) = w.motion[..n]
@@ -930,9 +944,10 @@ impl<S: DemScheme> DemSimulation<S> {
                         sum.add::<S>(a.omega, b.tag, &c, m_eff, r_eff, b.omega, &p);
                     }
                 }
-                for (k, wall) in walls.iter().enumerate() {
+                for &k in reachable_walls.of(i) {
+                    let wall = &walls[k as usize];
                     let (n, delta) = wall.touch(a.r, a.radius);
-                    if delta <= -a.radius {
+                    if !in_band(delta, a.radius) {
                         continue;
                     }
                     let c = Contact::with_wall(n, delta, a.radius, a.v, a.omega, wall.velocity());

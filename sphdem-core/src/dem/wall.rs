@@ -148,6 +148,14 @@ impl Wall {
         }
     }
 
+    /// Whether a sphere of `radius` at `r` can enter the contact band ([`in_band`]) by moving
+    /// less than `margin`: δ + margin > −R (δ changes by at most the displacement, the distance
+    /// to a plane or to a cylinder's axis being 1-Lipschitz in r).
+    #[inline]
+    pub fn within_reach(&self, r: DVec3, radius: f64, margin: f64) -> bool {
+        in_band(self.touch(r, radius).1 + margin, radius)
+    }
+
     /// The velocity of the wall surface.
     #[inline]
     pub fn velocity(&self) -> DVec3 {
@@ -194,6 +202,14 @@ impl Wall {
 }
 
 /// `v` normalised, or a panic naming `what` if it has no direction.
+/// Whether a sphere of `radius` with overlap `delta` ([`Wall::touch`]) is in the wall's contact
+/// band, δ > −R (its centre nearer the surface than 2R): where the contact sum evaluates the
+/// wall, whose laws reach at most a radius beyond touching (lubrication).
+#[inline]
+pub fn in_band(delta: f64, radius: f64) -> bool {
+    delta > -radius
+}
+
 fn unit(v: DVec3, what: &str) -> DVec3 {
     let len = v.length();
     assert!(
