@@ -934,8 +934,9 @@ impl<S: DemScheme> DemSimulation<S> {
             .enumerate()
             .map(move |(i, (((motion, count), (old, new)), (&a, body)))| {
                 let mut sum = ContactSum::new::<S>(count, old, new, a.radius);
-                let neighbours = sweep.neighbours(i, a.r, a.radius);
-                if !S::NO_DEM_CONTACTS && neighbours.has_candidates() {
+                // (without contacts between grains the near lists are never built)
+                let neighbours = (!S::NO_DEM_CONTACTS).then(|| sweep.neighbours(i, a.r, a.radius));
+                if let Some(neighbours) = neighbours.filter(|n| n.has_candidates()) {
                     for n in neighbours {
                         let b = n.p;
                         let c =
