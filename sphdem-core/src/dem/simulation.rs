@@ -30,7 +30,7 @@ use crate::error::SimError;
 use crate::globals::Globals;
 use crate::halo::exact_sum::split_independent_sum;
 use crate::halo::Halo;
-use crate::neighbours::{NearLists, VerletLists};
+use crate::neighbours::{NearLists, Sweep, VerletLists};
 use crate::params::Params;
 use crate::particle::Kind;
 use crate::species::Species;
@@ -291,6 +291,73 @@ impl<'a> ContactSum<'a> {
         };
         *self.count = self.contacts as u32;
         (a, self.contacts as u32)
+    }
+}
+
+/// What the contact sums of a pass read besides each grain's own state: the other grains'
+/// states through the near lists, the declared walls with each grain's reachable ones, the wall
+/// particles' surface with each grain's candidate points, and the constants.
+struct Scene<'a, S: DemScheme> {
+    grains: Sweep<'a, ContactState>,
+    walls: &'a [Wall],
+    reachable: &'a VerletLists,
+    surface: Option<(&'a ParticleWalls, &'a VerletLists)>,
+    p: DemParams<S::Law>,
+}
+
+impl<S: DemScheme> Scene<'_, S> {
+    /// Whether grain i, of predicted state `a`, has nothing within reach (no candidate grain,
+    /// wall or surface point): its sum is then empty, gravity alone.
+    #[inline(always)]
+    fn nothing_near(&self, i: usize, a: &ContactState) -> bool {
+        // (without contacts between grains the near lists are never built)
+        (S::NO_DEM_CONTACTS || !self.grains.neighbours(i, a.r, a.radius).has_candidates())
+            && self.reachable.of(i).is_empty()
+            && self.surface.is_none_or(|(_, lists)| lists.of(i).is_empty())
+    }
+
+    /// The contact sum of grain i, of predicted state `a`, over everything within its reach,
+    /// finished ([`ContactSum::finish`]). Not inlined, so that a grain with nothing near (in
+    /// free flight) skips the set-up of the contact terms and the registers they take.
+    #[inline(never)]
+    fn sum(
+        &self,
+        i: usize,
+        a: &ContactState,
+        mut sum: ContactSum<'_>,
+        motion: &mut DemMotion,
+        body: &Body,
+    ) -> (Accelerations, u32) {
+        let p = &self.p;
+        if !S::NO_DEM_CONTACTS {
+            for n in self.grains.neighbours(i, a.r, a.radius) {
+                let b = n.p;
+                let c = Contact::between(n.dr, a.radius, b.radius, a.v, b.v, a.omega, b.omega);
+                let (m_eff, r_eff) = (reduced(a.mass, b.mass), reduced(a.radius, b.radius));
+                sum.add::<S>(a.omega, b.tag, &c, m_eff, r_eff, b.omega, p);
+            }
+        }
+        for &k in self.reachable.of(i) {
+            let wall = &self.walls[k as usize];
+            let (n, delta) = wall.touch(a.r, a.radius);
+            if !in_band(delta, a.radius) {
+                continue;
+            }
+            let c = Contact::with_wall(n, delta, a.radius, a.v, a.omega, wall.velocity());
+            // a wall is a body of infinite mass and radius: m* = m, R* = R
+            let tag = WALL_TAG + k as u64;
+            sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, p);
+        }
+        // the surface of the wall particles, a wall as the ones above
+        if let Some((n, delta, v_wall)) = self.surface.and_then(|(w, lists)| {
+            let candidates = lists.of(i).iter().copied();
+            w.touch_among(a.r, a.radius, p.law.wall_reach(a.radius), candidates)
+        }) {
+            let c = Contact::with_wall(n, delta, a.radius, a.v, a.omega, v_wall);
+            let tag = PARTICLE_WALL_TAG;
+            sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, p);
+        }
+        sum.finish(motion, body, p.gravity)
     }
 }
 
@@ -923,49 +990,27 @@ impl<S: DemScheme> DemSimulation<S> {
             &w.wall_lists,
             w.near.lists(),
         );
-        let reachable_walls = &w.reachable_walls;
         let n = w.contacts.len();
-        let sweep = data.packed_sweep(near, predicted);
+        let scene = Scene::<S> {
+            grains: data.packed_sweep(near, predicted),
+            walls,
+            reachable: &w.reachable_walls,
+            surface: particle_walls.map(|w| (w, wall_lists)),
+            p,
+        };
         let (most, sound) = w.motion[..n]
             .par_iter_mut()
             .zip(w.contacts.par_iter_mut())
             .zip(w.history.par_iter().zip(w.next.par_iter_mut()))
             .zip(predicted[..n].par_iter().zip(bodies[..n].par_iter()))
             .enumerate()
-            .map(move |(i, (((motion, count), (old, new)), (&a, body)))| {
-                let mut sum = ContactSum::new::<S>(count, old, new, a.radius);
-                // (without contacts between grains the near lists are never built)
-                let neighbours = (!S::NO_DEM_CONTACTS).then(|| sweep.neighbours(i, a.r, a.radius));
-                if let Some(neighbours) = neighbours.filter(|n| n.has_candidates()) {
-                    for n in neighbours {
-                        let b = n.p;
-                        let c =
-                            Contact::between(n.dr, a.radius, b.radius, a.v, b.v, a.omega, b.omega);
-                        let (m_eff, r_eff) = (reduced(a.mass, b.mass), reduced(a.radius, b.radius));
-                        sum.add::<S>(a.omega, b.tag, &c, m_eff, r_eff, b.omega, &p);
-                    }
-                }
-                for &k in reachable_walls.of(i) {
-                    let wall = &walls[k as usize];
-                    let (n, delta) = wall.touch(a.r, a.radius);
-                    if !in_band(delta, a.radius) {
-                        continue;
-                    }
-                    let c = Contact::with_wall(n, delta, a.radius, a.v, a.omega, wall.velocity());
-                    // a wall is a body of infinite mass and radius: m* = m, R* = R
-                    let tag = WALL_TAG + k as u64;
-                    sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
-                }
-                // the surface of the wall particles, a wall as the ones above
-                if let Some((n, delta, v_wall)) = particle_walls.and_then(|w| {
-                    let candidates = wall_lists.of(i).iter().copied();
-                    w.touch_among(a.r, a.radius, p.law.wall_reach(a.radius), candidates)
-                }) {
-                    let c = Contact::with_wall(n, delta, a.radius, a.v, a.omega, v_wall);
-                    let tag = PARTICLE_WALL_TAG;
-                    sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, &p);
-                }
-                let (acc, touching) = sum.finish(motion, body, gravity);
+            .map(move |(i, (((motion, count), (old, new)), (a, body)))| {
+                let sum = ContactSum::new::<S>(count, old, new, a.radius);
+                let (acc, touching) = if scene.nothing_near(i, a) {
+                    sum.finish(motion, body, gravity)
+                } else {
+                    scene.sum(i, a, sum, motion, body)
+                };
                 let sound = !kick || second_half_kick::<S>(motion, acc, body, fluid, i, half);
                 (touching, sound)
             })
