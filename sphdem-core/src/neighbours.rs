@@ -272,11 +272,18 @@ impl VerletLists {
             .enumerate()
             .for_each(|(c, ((out, spans), piece))| {
                 piece.clear();
-                for (k, (o, span)) in out.iter_mut().zip(spans).enumerate() {
+                for (k, (o, span)) in out.iter_mut().zip(spans.iter_mut()).enumerate() {
                     let start = piece.len() as u32;
                     *o = f(c * PIECE + k, piece);
                     *span = [start, piece.len() as u32];
                 }
+                // what `of` reads without a check: every span a range within its piece
+                assert!(
+                    spans
+                        .iter()
+                        .all(|&[s, e]| s <= e && e as usize <= piece.len()),
+                    "a list builder removed entries of earlier lists"
+                );
             });
         self.points = points;
         self.builds += 1;
@@ -342,7 +349,13 @@ impl VerletLists {
     #[inline(always)]
     pub fn of(&self, i: usize) -> &[u32] {
         let [start, end] = self.spans[i];
-        &self.pieces[i / PIECE][start as usize..end as usize]
+        // SAFETY: `fill` made a piece for every PIECE spans and checked that each span is a
+        // range within its piece; i is a span's index (checked above)
+        unsafe {
+            self.pieces
+                .get_unchecked(i / PIECE)
+                .get_unchecked(start as usize..end as usize)
+        }
     }
 }
 

@@ -1005,10 +1005,11 @@ impl<S: DemScheme> DemSimulation<S> {
             .zip(predicted[..n].par_iter().zip(bodies[..n].par_iter()))
             .enumerate()
             .map(move |(i, (((motion, count), (old, new)), (a, body)))| {
-                let sum = ContactSum::new::<S>(count, old, new, a.radius);
+                // (the sum is made in each branch, so that the empty one stays in registers)
                 let (acc, touching) = if scene.nothing_near(i, a) {
-                    sum.finish(motion, body, gravity)
+                    ContactSum::new::<S>(count, old, new, a.radius).finish(motion, body, gravity)
                 } else {
+                    let sum = ContactSum::new::<S>(count, old, new, a.radius);
                     scene.sum(i, a, sum, motion, body)
                 };
                 let sound = !kick || second_half_kick::<S>(motion, acc, body, fluid, i, half);
