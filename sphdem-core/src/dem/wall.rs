@@ -201,7 +201,6 @@ impl Wall {
     }
 }
 
-/// `v` normalised, or a panic naming `what` if it has no direction.
 /// Whether a sphere of `radius` with overlap `delta` ([`Wall::touch`]) is in the wall's contact
 /// band, δ > −R (its centre nearer the surface than 2R): where the contact sum evaluates the
 /// wall, whose laws reach at most a radius beyond touching (lubrication).
@@ -210,6 +209,7 @@ pub fn in_band(delta: f64, radius: f64) -> bool {
     delta > -radius
 }
 
+/// `v` normalised, or a panic naming `what` if it has no direction.
 fn unit(v: DVec3, what: &str) -> DVec3 {
     let len = v.length();
     assert!(
