@@ -12,7 +12,7 @@
 
 use crate::data::{canonical, ParticleData};
 use crate::lanes::{F64x2, Lanes, PairVector};
-use crate::neighbours::{in_pairs, CellGrid, Located, VerletLists};
+use crate::neighbours::{in_pairs, CellGrid, Located, VerletLists, BALANCE};
 use crate::species::Species;
 use crate::vector::Vector;
 use rayon::prelude::*;
@@ -193,6 +193,7 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
             self.locals()
                 .par_iter()
                 .enumerate()
+                .with_max_len(BALANCE)
                 .map(|(i, a)| f(i, a, lists.candidates(i, a.position(), b))),
         );
     }

@@ -6,7 +6,7 @@
 use crate::error::SimError;
 use crate::globals::Globals;
 use crate::halo::Halo;
-use crate::neighbours::{CellGrid, Located, Neighbours, Sweep, VerletLists};
+use crate::neighbours::{CellGrid, Located, Neighbours, Sweep, VerletLists, BALANCE};
 use crate::particle::Particle;
 use crate::species::Species;
 use crate::vector::Vector;
@@ -305,13 +305,19 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
     {
         out.clear();
         let sweep = self.packed_sweep(lists, packed);
-        out.par_extend(packed[..self.n_local].par_iter().enumerate().map(|(i, a)| {
-            f(
-                i,
-                a,
-                sweep.neighbours(i, a.position(), a.smoothing_length()),
-            )
-        }));
+        out.par_extend(
+            packed[..self.n_local]
+                .par_iter()
+                .enumerate()
+                .with_max_len(BALANCE)
+                .map(|(i, a)| {
+                    f(
+                        i,
+                        a,
+                        sweep.neighbours(i, a.position(), a.smoothing_length()),
+                    )
+                }),
+        );
     }
 
     /// The neighbour lookup of a sweep over `packed`, an array with one entry per particle in

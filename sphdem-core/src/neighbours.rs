@@ -250,6 +250,13 @@ fn append_kept(list: &mut Vec<u32>, n: usize, write: impl FnOnce(&mut [u32], &mu
 /// Particles per parallel piece of [`VerletLists`].
 pub const PIECE: usize = 512;
 
+/// The most particles of one task of a sweep (`with_max_len`), whose cost per particle can vary
+/// by orders of magnitude along the particles' order: grains in a bed under free-falling ones,
+/// fluid inside a porous block beside clear fluid. Rayon's adaptive split leaves each thread a
+/// few large pieces, and one thread then sums the dense part alone while the others wait;
+/// pieces this small are stolen instead. (The result does not depend on the split.)
+pub const BALANCE: usize = 256;
+
 impl VerletLists {
     /// Fill the lists of `out.len()` particles in parallel, one piece of [`PIECE`] particles per
     /// task: `out[i] = f(i, piece)`, where `f` appends the list of particle i to `piece`.

@@ -30,7 +30,7 @@ use crate::error::SimError;
 use crate::globals::Globals;
 use crate::halo::exact_sum::split_independent_sum;
 use crate::halo::Halo;
-use crate::neighbours::{NearLists, Sweep, VerletLists};
+use crate::neighbours::{NearLists, Sweep, VerletLists, BALANCE, PIECE};
 use crate::params::Params;
 use crate::particle::Kind;
 use crate::species::Species;
@@ -120,9 +120,11 @@ struct Working {
     bodies: Vec<Body>,
     /// What the contacts read of every grain, owned and ghosts: the state at the last contact
     /// evaluation with the velocities predicted to the full step, v + (Δt/2) a and
-    /// ω + (Δt/2) α (see the module documentation). A ghost's comes from its owner's through
-    /// the halo; it is exactly the state predicted from the ghost's own motion, since the faces
-    /// of grains are periodic or between ranks (a shift, which leaves vectors as they are).
+    /// ω + (Δt/2) α (see the module documentation). A ghost's is its owner's mapped through
+    /// the face: written beside the owner's in the drift's pass when all ghosts are images made
+    /// on this rank ([`Halo::images`]), else refreshed through the halo after it. It is exactly
+    /// the state predicted from the ghost's own motion, since the faces of grains are periodic
+    /// or between ranks (a shift, which leaves vectors as they are).
     predicted: Vec<ContactState>,
     /// The number of bodies each owned grain touched at the last contact evaluation (more than
     /// `MAX_CONTACTS` only on the way to an error), apart from the histories so that a grain
@@ -151,10 +153,11 @@ struct Working {
     /// its contact sums visit nothing; the test each candidate still passes in the sum keeps
     /// the contacts, and their order, those of the Verlet lists.
     near: NearLists<DVec3>,
-    /// Whether the near lists hold for every owned grain after the last drift (tested in the
-    /// drift's pass, so that only the ghosts are left to test as the contact sum starts); false
-    /// when there was no drift since the last contact sum.
-    near_holds_owned: bool,
+    /// How many of the grains, from the first, the last drift's pass found the near lists
+    /// holding for: the owned grains, and their ghosts with them when the pass wrote those
+    /// ([`Halo::images`]); the contact sum starts by testing the others. 0 when the lists failed
+    /// for one of them, or there was no drift since the last contact sum.
+    near_tested: usize,
 }
 
 /// The velocities of a grain of motion `m` and kind `iam` predicted to the full step,
@@ -814,9 +817,9 @@ impl<S: DemScheme> DemSimulation<S> {
 
     fn step_by<H: DemHooks>(&mut self, dt: f64, hooks: &mut H) -> Result<(), SimError> {
         let t0 = Instant::now();
-        let moved = self.kick_drift(dt);
+        let (moved, ghosts) = self.kick_drift(dt);
         let t1 = Instant::now();
-        self.refresh(moved, 0.5 * dt)?;
+        self.refresh(moved, ghosts, 0.5 * dt)?;
         self.data.globals.timers.rebuild += t1.elapsed().as_secs_f64();
         let t1 = Instant::now();
         // the second half kick runs inside the contact sum when nothing comes between them
@@ -851,13 +854,17 @@ impl<S: DemScheme> DemSimulation<S> {
     }
 
     /// Bring the lists and ghosts up to date after the drift, given the largest displacement
-    /// of an owned grain since the last rebuild: while the lists hold, the ghosts take their
-    /// owners' predicted states (which come from the drift); else the grains are written back,
-    /// rebuilt and checked out again, and every predicted state computed. `half` = Δt/2.
-    fn refresh(&mut self, moved: f64, half: f64) -> Result<(), SimError> {
+    /// of an owned grain since the last rebuild and whether the drift's pass wrote the ghosts'
+    /// predicted states (`ghosts`): while the lists hold, the ghosts take their owners'
+    /// predicted states (which come from the drift), through the halo unless the drift wrote
+    /// them; else the grains are written back, rebuilt and checked out again, and every
+    /// predicted state computed. `half` = Δt/2.
+    fn refresh(&mut self, moved: f64, ghosts: bool, half: f64) -> Result<(), SimError> {
         let moved = -self.data.halo().min_all(-moved);
         if self.data.lists_hold(moved) {
-            self.data.sync_ghost_states(&mut self.work.predicted);
+            if !ghosts {
+                self.data.sync_ghost_states(&mut self.work.predicted);
+            }
             return Ok(());
         }
         self.check_in();
@@ -877,19 +884,14 @@ impl<S: DemScheme> DemSimulation<S> {
     /// the contact sum tests every candidate, so which build of the near lists it runs over
     /// never changes a result.
     fn hold_near_lists(&mut self) {
-        let owned_tested = std::mem::take(&mut self.work.near_holds_owned);
+        let tested = std::mem::take(&mut self.work.near_tested);
         if S::NO_DEM_CONTACTS {
             return;
         }
         let (support, w) = (self.data.support(), &mut self.work);
         let n = w.contacts.len();
         let lists = self.data.lists();
-        let holds = if owned_tested {
-            w.near.hold_from(lists, &w.predicted, n, support)
-        } else {
-            w.near.hold(lists, &w.predicted, support)
-        };
-        if !holds {
+        if !w.near.hold_from(lists, &w.predicted, tested, support) {
             w.near.build(lists, &w.predicted, n, support);
         }
     }
@@ -918,15 +920,20 @@ impl<S: DemScheme> DemSimulation<S> {
     }
 
     /// Step 1: half kick with the last accelerations, then drift, and the owned grains'
-    /// predicted state, tested against the near lists ([`Working::near_holds_owned`]). Returns
-    /// the largest displacement of an owned grain since the last rebuild (infinite if a
-    /// position is not finite, so the rebuild's check names it).
-    fn kick_drift(&mut self, dt: f64) -> f64 {
+    /// predicted states, with their ghosts' when all ghosts are images of owned grains
+    /// ([`Halo::images`]), each tested against the near lists ([`Working::near_tested`]).
+    /// Returns the largest displacement of an owned grain since the last rebuild (infinite if
+    /// a position is not finite, so the rebuild's check names it), and whether the ghosts'
+    /// states were written.
+    fn kick_drift(&mut self, dt: f64) -> (f64, bool) {
         let half = 0.5 * dt;
         let n = self.work.contacts.len();
         let (built, support) = (self.data.built_positions(), self.data.support());
         let w = &mut self.work;
         let (motion, bodies) = (&mut w.motion[..n], &w.bodies[..n]);
+        let (owned, ghosts) = w.predicted.split_at_mut(n);
+        let images = self.data.halo().images().filter(|im| im.owners() == n);
+        let writer = images.map(|im| im.writer(ghosts));
         let (fluid, near) = (&w.fluid, &w.near);
         let displacement = |m: &DemMotion, r0: Option<&DVec3>| -> f64 {
             let d2 = r0.map_or(f64::INFINITY, |r0| (m.r - *r0).length_squared());
@@ -936,23 +943,44 @@ impl<S: DemScheme> DemSimulation<S> {
                 d2
             }
         };
+        // in chunks, each a plain loop over its grains, then one over their images
         let (moved2, near_holds) = motion
-            .par_iter_mut()
-            .zip(bodies.par_iter().zip(w.predicted[..n].par_iter_mut()))
+            .par_chunks_mut(PIECE)
+            .zip(bodies.par_chunks(PIECE).zip(owned.par_chunks_mut(PIECE)))
             .enumerate()
-            .map(move |(i, (m, (b, p)))| {
-                if !S::FIXED_DEM && b.iam == Kind::Dem {
-                    m.v += kick_acceleration::<S>(m.f, fluid, i) * half;
-                    m.omega += m.torque * half;
-                    m.r += m.v * dt;
+            .map(move |(c, (motion, (bodies, owned)))| {
+                let first = c * PIECE;
+                let (mut moved2, mut holds) = (0.0f64, true);
+                let count = motion.len();
+                let (bodies, owned) = (&bodies[..count], &mut owned[..count]);
+                for k in 0..count {
+                    let (i, m, b, p) = (first + k, &mut motion[k], &bodies[k], &mut owned[k]);
+                    if !S::FIXED_DEM && b.iam == Kind::Dem {
+                        m.v += kick_acceleration::<S>(m.f, fluid, i) * half;
+                        m.omega += m.torque * half;
+                        m.r += m.v * dt;
+                    }
+                    *p = predicted::<S>(m, b, half);
+                    holds &= S::NO_DEM_CONTACTS || near.holds_point(i, p, support);
+                    moved2 = moved2.max(displacement(m, built.get(i)));
                 }
-                *p = predicted::<S>(m, b, half);
-                let holds = S::NO_DEM_CONTACTS || near.holds_point(i, p, support);
-                (displacement(m, built.get(i)), holds)
+                if let Some(writer) = &writer {
+                    let ghost_holds = |g, image: &ContactState| {
+                        holds &= S::NO_DEM_CONTACTS || near.holds_point(n + g, image, support);
+                    };
+                    // SAFETY: each chunk of owners is one task's, so no two write an image
+                    unsafe { writer.set(first..first + owned.len(), owned, ghost_holds) };
+                }
+                (moved2, holds)
             })
             .reduce(|| (0.0, true), |(d1, h1), (d2, h2)| (d1.max(d2), h1 && h2));
-        w.near_holds_owned = near_holds;
-        moved2.sqrt()
+        let written = images.is_some();
+        w.near_tested = match (near_holds, written) {
+            (false, _) => 0,
+            (true, false) => n,
+            (true, true) => w.predicted.len(),
+        };
+        (moved2.sqrt(), written)
     }
 
     /// Step 3: the second half kick. Returns true if every owned grain's motion is finite.
@@ -1004,6 +1032,7 @@ impl<S: DemScheme> DemSimulation<S> {
             .zip(w.history.par_iter().zip(w.next.par_iter_mut()))
             .zip(predicted[..n].par_iter().zip(bodies[..n].par_iter()))
             .enumerate()
+            .with_max_len(BALANCE)
             .map(move |(i, (((motion, count), (old, new)), (a, body)))| {
                 // (the sum is made in each branch, so that the empty one stays in registers)
                 let (acc, touching) = if scene.nothing_near(i, a) {

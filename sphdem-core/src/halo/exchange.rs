@@ -7,7 +7,7 @@
 //! neighbours are reached in NDIM hops without ever being addressed. Ghost updates replay the same
 //! lists in the same order; reverse sums replay them backwards.
 
-use super::{Boundaries, Carried, Face, Halo, Transform};
+use super::{Boundaries, Carried, Face, Halo, Images, Transform};
 use crate::error::SimError;
 use crate::fields::Fields;
 use crate::particle::Particle;
@@ -148,6 +148,19 @@ fn refresh_plan<V: Vector>(links: &[Link<V>]) -> Vec<Refresh<V>> {
     plan
 }
 
+/// The ghosts of the refresh `plan` as [`Images`] of the first `owners` particles (the owned
+/// ones), if its only step is a pass of images made here whose first ghost follows the owners
+/// (then every root is an owner), or there are no ghosts.
+fn local_images<V: Vector>(plan: &[Refresh<V>], owners: usize) -> Option<Images<V>> {
+    match plan {
+        [] => Some(Images::by_owner(owners, &[], Vec::new())),
+        [Refresh::Images { start, from, maps }] if *start == owners => {
+            Some(Images::by_owner(owners, from, maps.clone()))
+        }
+        _ => None,
+    }
+}
+
 /// The halo of the sub-domain [lower, upper] of the global box, with the given faces, for the
 /// particles of species `P`.
 pub struct FaceHalo<V: Vector, T: Transport, P: Species<V> = Particle<V>> {
@@ -160,6 +173,8 @@ pub struct FaceHalo<V: Vector, T: Transport, P: Species<V> = Particle<V>> {
     links: Vec<Link<V>>,
     /// The ghost refresh of the last `make_ghosts`, in the order it runs.
     refresh: Vec<Refresh<V>>,
+    /// Its ghosts by owner, when all are images made here ([`Halo::images`]).
+    images: Option<Images<V>>,
     packed: Vec<P>,
     ghost_send: Vec<P::Ghost>,
     ghost_recv: Vec<P::Ghost>,
@@ -185,6 +200,7 @@ impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
             faces,
             links: Vec::new(),
             refresh: Vec::new(),
+            images: None,
             packed: Vec::new(),
             ghost_send: Vec::new(),
             ghost_recv: Vec::new(),
@@ -380,6 +396,7 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
     ) -> Result<Vec<u64>, SimError> {
         self.links.clear();
         self.refresh.clear();
+        self.images = None;
         let mut error = None;
         let mut removed = Vec::new();
         let mut leaving: [Vec<P>; 2] = [Vec::new(), Vec::new()];
@@ -469,6 +486,7 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
 
     fn make_ghosts(&mut self, particles: &mut Vec<P>, margin: f64) {
         self.links.clear();
+        let owners = particles.len();
         let mut arrived = Vec::new();
         for d in 0..V::NDIM {
             let (lo, hi) = (self.lower.get(d), self.upper.get(d));
@@ -529,6 +547,7 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
             }
         }
         self.refresh = refresh_plan(&self.links);
+        self.images = local_images(&self.refresh, owners);
     }
 
     fn sync_ghosts(&mut self, particles: &mut [P]) {
@@ -554,6 +573,10 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
             send,
             recv,
         );
+    }
+
+    fn images(&self) -> Option<&Images<V>> {
+        self.images.as_ref()
     }
 
     fn sync_carried(&mut self, values: &mut [Carried<V>]) {

@@ -13,11 +13,13 @@ mod carried;
 pub mod exact_sum;
 mod exchange;
 mod face;
+mod images;
 mod serial;
 
 pub use carried::Carried;
 pub use exchange::{FaceHalo, Transport};
 pub use face::Face;
+pub use images::{ImageWriter, Images};
 pub use serial::{Alone, SerialHalo};
 
 use crate::error::SimError;
@@ -137,6 +139,11 @@ pub trait Halo<V: Vector, P: Species<V> = Particle<V>>: Send + Sync {
     /// first, then ghosts) from their owners' states, as [`Halo::sync_ghosts`] does for the
     /// particles themselves: for a stage that steps a compact copy of the particles' motion.
     fn sync_states(&mut self, states: &mut [P::Ghost]);
+    /// The ghosts of the last `make_ghosts` as images of this rank's owned particles, listed by
+    /// owner, when every ghost is one (none comes from another rank): a stage may then write
+    /// the ghosts' states in its own pass over the owners ([`Images::writer`]), which leaves them
+    /// as [`Halo::sync_states`] would, instead of refreshing them in a pass after it.
+    fn images(&self) -> Option<&Images<V>>;
     /// Refresh the ghost entries of `values` (one per particle, in the particles' order) from
     /// their owners' entries, as [`Halo::sync_ghosts`] does for the particles: for a value a
     /// stage keeps beside them ([`Carried`]).
