@@ -867,6 +867,8 @@ impl<S: DemScheme> DemSimulation<S> {
             }
             return Ok(());
         }
+        // the new lists are tested afresh (the near lists of the old ones never hold)
+        self.work.near_tested = 0;
         self.check_in();
         if let Err(e) = self.data.rebuild() {
             // the rebuild may have moved, wrapped or sent away grains: the working state no

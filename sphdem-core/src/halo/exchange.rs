@@ -15,6 +15,7 @@ use crate::species::Species;
 use crate::vector::Vector;
 use rayon::prelude::*;
 use std::ops::Range;
+use std::sync::OnceLock;
 
 /// How particles and reductions travel between ranks.
 pub trait Transport: Send + Sync {
@@ -173,8 +174,11 @@ pub struct FaceHalo<V: Vector, T: Transport, P: Species<V> = Particle<V>> {
     links: Vec<Link<V>>,
     /// The ghost refresh of the last `make_ghosts`, in the order it runs.
     refresh: Vec<Refresh<V>>,
-    /// Its ghosts by owner, when all are images made here ([`Halo::images`]).
-    images: Option<Images<V>>,
+    /// The number of owned particles at the last `make_ghosts`.
+    owners: usize,
+    /// Its ghosts by owner, when all are images made here ([`Halo::images`]), listed at the
+    /// first call (a species whose stage never asks pays nothing).
+    images: OnceLock<Option<Images<V>>>,
     packed: Vec<P>,
     ghost_send: Vec<P::Ghost>,
     ghost_recv: Vec<P::Ghost>,
@@ -200,7 +204,8 @@ impl<V: Vector, T: Transport, P: Species<V>> FaceHalo<V, T, P> {
             faces,
             links: Vec::new(),
             refresh: Vec::new(),
-            images: None,
+            owners: 0,
+            images: OnceLock::new(),
             packed: Vec::new(),
             ghost_send: Vec::new(),
             ghost_recv: Vec::new(),
@@ -396,7 +401,7 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
     ) -> Result<Vec<u64>, SimError> {
         self.links.clear();
         self.refresh.clear();
-        self.images = None;
+        (self.owners, self.images) = (0, OnceLock::new());
         let mut error = None;
         let mut removed = Vec::new();
         let mut leaving: [Vec<P>; 2] = [Vec::new(), Vec::new()];
@@ -547,7 +552,7 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
             }
         }
         self.refresh = refresh_plan(&self.links);
-        self.images = local_images(&self.refresh, owners);
+        (self.owners, self.images) = (owners, OnceLock::new());
     }
 
     fn sync_ghosts(&mut self, particles: &mut [P]) {
@@ -576,7 +581,9 @@ impl<V: Vector, T: Transport, P: Species<V>> Halo<V, P> for FaceHalo<V, T, P> {
     }
 
     fn images(&self) -> Option<&Images<V>> {
-        self.images.as_ref()
+        self.images
+            .get_or_init(|| local_images(&self.refresh, self.owners))
+            .as_ref()
     }
 
     fn sync_carried(&mut self, values: &mut [Carried<V>]) {

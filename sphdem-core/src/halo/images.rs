@@ -1,5 +1,5 @@
-//! [`Images`]: the ghosts a rank makes of its own particles (periodic wraps onto itself),
-//! listed by owner, so that a stage's pass over the owners can write each ghost's state as it
+//! [`Images`]: the ghosts a rank makes of its own particles (periodic wraps onto itself and
+//! mirror images), listed by owner, so that a stage's pass over the owners can write each ghost's state as it
 //! computes its owner's, instead of a ghost refresh in a pass of its own after it.
 
 use super::Transform;
@@ -19,7 +19,7 @@ pub struct Images<V: Vector> {
 }
 
 /// One ghost as the image of its owner.
-#[derive(Copy, Clone, Debug, Default, PartialEq)]
+#[derive(Copy, Clone, Debug, Default)]
 struct Image {
     /// The ghost's index, counted from the first ghost.
     ghost: u32,
@@ -34,6 +34,11 @@ impl<V: Vector> Images<V> {
     /// order (`roots[g]` for ghost g, every root an owner), with the maps `maps`: a counting
     /// sort of the ghosts by root, stable, so each owner's images keep the ghosts' order.
     pub(crate) fn by_owner(owners: usize, roots: &[(u32, u32)], maps: Vec<Transform<V>>) -> Self {
+        // (the indices are u32, as everywhere in the halo: so are the ghosts' counts)
+        assert!(
+            roots.len() < u32::MAX as usize,
+            "more ghosts than a u32 counts"
+        );
         let mut first = vec![0u32; owners + 1];
         for &(root, _) in roots {
             first[root as usize + 1] += 1;

@@ -140,9 +140,10 @@ pub trait Halo<V: Vector, P: Species<V> = Particle<V>>: Send + Sync {
     /// particles themselves: for a stage that steps a compact copy of the particles' motion.
     fn sync_states(&mut self, states: &mut [P::Ghost]);
     /// The ghosts of the last `make_ghosts` as images of this rank's owned particles, listed by
-    /// owner, when every ghost is one (none comes from another rank): a stage may then write
-    /// the ghosts' states in its own pass over the owners ([`Images::writer`]), which leaves them
-    /// as [`Halo::sync_states`] would, instead of refreshing them in a pass after it.
+    /// owner, when one pass over the owners can make them all: none comes from another rank,
+    /// and the maps compose (not so where DENS_DROP jumps the density on two axes). A stage may
+    /// then write the ghosts' states in its own pass over the owners ([`Images::writer`]), which
+    /// leaves them as [`Halo::sync_states`] would, instead of refreshing them in a pass after it.
     fn images(&self) -> Option<&Images<V>>;
     /// Refresh the ghost entries of `values` (one per particle, in the particles' order) from
     /// their owners' entries, as [`Halo::sync_ghosts`] does for the particles: for a value a

@@ -145,8 +145,22 @@ mod tests {
         let mut states: Vec<Particle<DVec2>> = owners(0.0);
         halo.make_ghosts(&mut states, 0.1);
         states[..n].copy_from_slice(&owners(0.004));
+        let mut written = states.clone();
         halo.sync_states(&mut states);
         assert!(states == fresh);
+        // written by the owners, when one pass makes every ghost (a density jump on each of
+        // two axes needs two)
+        match halo.images() {
+            Some(images) => {
+                assert_ne!(written, fresh, "the ghosts are stale before");
+                let (own, ghosts) = written.split_at_mut(n);
+                let writer = images.writer(ghosts);
+                // SAFETY: one call, over all owners
+                unsafe { writer.set(0..n, own, |_, _| ()) };
+                assert!(written == fresh);
+            }
+            None => assert!(steps > 1, "one pass, but no images"),
+        }
     }
 
     #[test]
