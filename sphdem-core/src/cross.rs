@@ -11,8 +11,8 @@
 //! velocity at the grains and the drag reaction gathered back to the fluid are sums of this kind.
 
 use crate::data::{canonical, ParticleData};
-use crate::lanes::{F64x2, Lanes, PairVector};
-use crate::neighbours::{in_pairs, CellGrid, Located, VerletLists, BALANCE};
+use crate::lanes::{F64x4, Lanes, PairVector};
+use crate::neighbours::{in_quads, CellGrid, Located, VerletLists, BALANCE};
 use crate::species::Species;
 use crate::vector::Vector;
 use rayon::prelude::*;
@@ -141,7 +141,7 @@ impl<V: Vector> CrossLists<V> {
 /// The candidates of one particle of A among the entries of B: every entry within the lists'
 /// radius, and some within its skin beyond. A sum over them must be one whose terms vanish
 /// beyond the radius (a kernel of that support), as every coupling sum is: it then runs
-/// through them unfiltered, two at a time, without a branch.
+/// through them unfiltered, four at a time, without a branch.
 pub struct CrossPairs<'a, Q, V: Vector> {
     r: V,
     list: &'a [u32],
@@ -150,22 +150,30 @@ pub struct CrossPairs<'a, Q, V: Vector> {
 }
 
 impl<'a, Q: Located<V>, V: Vector> CrossPairs<'a, Q, V> {
-    /// `f([b0, b1], r_ab, r²)` for the candidates two at a time (two lanes), in list order; an
-    /// odd last one is paired with `pad` at r_ab = (radius, 0, 0), which must add nothing (a
-    /// weightless entry).
+    /// `f([b₀, b₁, b₂, b₃], r_ab, r²)` for the candidates four at a time (four lanes), in list
+    /// order; a last group of one to three is completed by `pad` at r_ab = (radius, 0, 0),
+    /// which must add nothing (a weightless entry). Sums kept on two lanes (`F64x2 += F64x4`)
+    /// are then those of the candidates two at a time, an odd count completed by `pad`, bit
+    /// for bit (as [`crate::neighbours::Neighbours::candidate_quads`]).
     #[inline(always)]
-    pub fn for_pairs(self, pad: &'a Q, mut f: impl FnMut([&'a Q; 2], Lanes<V>, F64x2)) {
+    pub fn for_quads(self, pad: &'a Q, mut f: impl FnMut([&'a Q; 4], Lanes<V, F64x4>, F64x4)) {
         let pad_dr = V::from_slice(&[self.radius, 0.0, 0.0]);
-        in_pairs(self.list, |j, keep| {
-            let b0 = &self.b[*j[0] as usize];
-            let (b1, dr1) = if keep[1] {
-                let b1 = &self.b[*j[1] as usize];
-                (b1, self.r - b1.position())
-            } else {
-                (pad, pad_dr)
-            };
-            let dr = Lanes::new(self.r - b0.position(), dr1);
-            f([b0, b1], dr, dr.dot(dr));
+        in_quads(self.list, |j, count| {
+            let b = [0, 1, 2, 3].map(|k| {
+                if k < count {
+                    &self.b[*j[k] as usize]
+                } else {
+                    pad
+                }
+            });
+            let dr = Lanes::gather([0, 1, 2, 3].map(|k| {
+                if k < count {
+                    self.r - b[k].position()
+                } else {
+                    pad_dr
+                }
+            }));
+            f(b, dr, dr.dot(dr));
         });
     }
 }

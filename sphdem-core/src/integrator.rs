@@ -34,7 +34,7 @@ use crate::globals::Globals;
 use crate::halo::Halo;
 use crate::hooks::CustomSim;
 use crate::kernel::{KernelShape, KernelValue, Normalised, ScaledKernel};
-use crate::lanes::{F64x2, Lanes, Real};
+use crate::lanes::{F64x2, F64x4, Lanes, Real, Wide};
 use crate::neighbours::{equal_smoothing_lengths, Located, NearLists};
 use crate::params::Params;
 use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
@@ -534,11 +534,11 @@ impl<S: Scheme> Simulation<S> {
                     return 1.0;
                 }
                 let k = ScaledKernel::new::<S::Kernel, S::V>(a.h);
-                let ka = k.splat::<F64x2>();
+                let ka = k.splat::<F64x4>();
                 let pad = a.weightless();
                 let mut sum = F64x2::splat(0.0);
-                neighbours.candidate_pairs(&pad, |[b0, b1], _, r2| {
-                    let m_b = F64x2::new(b0.mass, b1.mass);
+                neighbours.candidate_quads(&pad, |b, _, r2| {
+                    let m_b = F64x4::from_fn(|k| b[k].mass);
                     sum += omega_term::<S::Kernel, S::V, _>(&ka, r2.sqrt(), m_b);
                 });
                 omega::<S::Kernel, S::V>(&k, a.mass, a.dens, sum.sum())
@@ -576,7 +576,7 @@ impl<S: Scheme> Simulation<S> {
     ) {
         let visc = self.visc;
         let inv_w_psep = self.inv_w_psep;
-        let support2 = F64x2::splat(<S::Kernel as KernelShape>::SUPPORT.powi(2));
+        let support2 = F64x4::splat(<S::Kernel as KernelShape>::SUPPORT.powi(2));
         let locals = self.data.locals();
         let near = self.near.lists();
         self.data
@@ -587,14 +587,17 @@ impl<S: Scheme> Simulation<S> {
                         ..Default::default()
                     };
                 }
-                // two neighbours per instruction: a's state in both lanes, b and b' side by side
-                let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x2>();
-                let (a2, pad) = (ForceState::lanes(a, a), a.weightless());
+                // four neighbours per instruction: a's state in every lane, its neighbours side by side
+                let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x4>();
+                let (a2, pad) = (
+                    ForceState::<Lanes<S::V, F64x4>>::gather([a; 4]),
+                    a.weightless(),
+                );
                 let reach2_a = support2 * a2.h * a2.h;
                 let (mut fp, mut fv) = (Lanes::<S::V>::default(), Lanes::<S::V>::default());
-                let (mut vsig, mut hbar) = (F64x2::splat(0.0), F64x2::splat(a.h));
-                neighbours.candidate_pairs(&pad, |[b0, b1], dr, r2| {
-                    let b = ForceState::lanes(b0, b1);
+                let (mut vsig, mut hbar) = (F64x4::splat(0.0), F64x4::splat(a.h));
+                neighbours.candidate_quads(&pad, |b4, dr, r2| {
+                    let b = ForceState::<Lanes<S::V, F64x4>>::gather(b4);
                     let r = r2.sqrt();
                     let (pr, [f_a, f_b]) =
                         pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r);
@@ -629,7 +632,7 @@ impl<S: Scheme> Simulation<S> {
                     };
                     // plain comparisons (neither can be NaN here): f64::max/min's NaN handling
                     // costs three instructions on the loop's critical path
-                    vsig = r2.select_below(reach2, v, F64x2::splat(0.0)).larger(vsig);
+                    vsig = r2.select_below(reach2, v, F64x4::splat(0.0)).larger(vsig);
                     // with one h, h̄ = h_a: the initial value
                     if !EQUAL_H {
                         hbar = r2.select_below(reach2, pr.hbar, hbar).smaller(hbar);
@@ -673,7 +676,7 @@ impl<S: Scheme> Simulation<S> {
     ) {
         let locals = self.data.locals();
         let near = self.near.lists();
-        let delta_c = F64x2::splat(S::DELTA_SPH.unwrap_or(0.0) * self.params.spsound);
+        let delta_c = F64x4::splat(S::DELTA_SPH.unwrap_or(0.0) * self.params.spsound);
         let corrections = &self.corrections;
         self.data.gather_in(near, states, sums, |i, a, neighbours| {
             if !evolves_density::<S>(&locals[i]) {
@@ -684,16 +687,19 @@ impl<S: Scheme> Simulation<S> {
             } else {
                 GradientCorrection::IDENTITY
             };
-            // two neighbours per instruction: a's state in both lanes, b and b' side by side
+            // four neighbours per instruction: a's state in every lane, its neighbours side by side
             let k = ScaledKernel::new::<S::Kernel, S::V>(a.h);
-            let ka = k.splat::<F64x2>();
-            let (a2, pad) = (EndState::lanes(a, a), a.weightless());
+            let ka = k.splat::<F64x4>();
+            let (a2, pad) = (
+                EndState::<Lanes<S::V, F64x4>>::gather([a; 4]),
+                a.weightless(),
+            );
             let mut dddt = F64x2::splat(0.0);
             // with VAR_H: the diffusion apart from the continuity sum, which Ω divides; Σ m ∂W/∂h
             let (mut diffusion, mut omega_sum) = (F64x2::splat(0.0), F64x2::splat(0.0));
             let mut shift = ShiftSums::<Lanes<S::V>>::default();
-            neighbours.candidate_pairs(&pad, |[b0, b1], dr, r2| {
-                let b = EndState::lanes(b0, b1);
+            neighbours.candidate_quads(&pad, |b4, dr, r2| {
+                let b = EndState::<Lanes<S::V, F64x4>>::gather(b4);
                 let r = r2.sqrt();
                 let (pr, [f_a, _]) =
                     pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r);
@@ -749,13 +755,16 @@ impl<S: Scheme> Simulation<S> {
                 if !evolves_density::<S>(&locals[i]) {
                     return GradientCorrection::IDENTITY;
                 }
-                let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x2>();
-                let (a2, pad) = (EndState::lanes(a, a), a.weightless());
+                let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x4>();
+                let (a4, pad) = (
+                    EndState::<Lanes<S::V, F64x4>>::gather([a; 4]),
+                    a.weightless(),
+                );
                 let mut m = CorrectionSums::<Lanes<S::V>>::default();
-                neighbours.candidate_pairs(&pad, |[b0, b1], dr, r2| {
-                    let b = EndState::lanes(b0, b1);
+                neighbours.candidate_quads(&pad, |b4, dr, r2| {
+                    let b = EndState::<Lanes<S::V, F64x4>>::gather(b4);
                     let (pr, [f_a, _]) =
-                        pair::<S::Kernel, S::V, _, false>(&ka, a2.vhat, b.h, b.vhat, dr, r2.sqrt());
+                        pair::<S::Kernel, S::V, _, false>(&ka, a4.vhat, b.h, b.vhat, dr, r2.sqrt());
                     m.add(pr.dr, continuity_gradient::<S, _>(&pr, f_a), b.vol);
                 });
                 GradientCorrection::of(&m.sum())

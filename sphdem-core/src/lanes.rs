@@ -1,13 +1,17 @@
-//! Two neighbours per instruction: the pair terms are written once over a scalar type
+//! Four neighbours per instruction: the pair terms are written once over a scalar type
 //! [`Real`] and a vector type [`PairVector`], and run either on one pair (f64 and the spatial
-//! [`Vector`]) or on two pairs at once ([`F64x2`] and [`Lanes`], the same quantity for two
-//! neighbours side by side). On x86-64 an [`F64x2`] is one 128-bit SSE2 register (SSE2 is part
-//! of the architecture's baseline), so each arithmetic operation of a pair term serves two
-//! neighbours; elsewhere it is two array lanes, which the compiler vectorises where it can.
+//! [`Vector`]) or on several side by side ([`F64x2`], [`F64x4`] and [`Lanes`], the same quantity
+//! for two or four neighbours). On x86-64 an [`F64x2`] is one 128-bit SSE2 register (SSE2 is
+//! part of the architecture's baseline) and an [`F64x4`] one 256-bit AVX register where the
+//! build targets AVX (`.cargo/config.toml` builds for the building CPU), two [`F64x2`]
+//! elsewhere; each arithmetic operation of a pair term then serves four neighbours.
 //!
-//! A pair sum over lanes adds the even-numbered candidates of a near list in lane 0 and the odd
-//! ones in lane 1, and adds the two lanes at the end. That order depends on the neighbour lists
-//! only, so the sums are the same on any number of threads and ranks.
+//! The pair sums take the candidates of a near list four at a time but add them on two lanes:
+//! lanes 0 and 1 of each term, then lanes 2 and 3 (`F64x2 += F64x4`), so lane 0 sums the
+//! even-numbered candidates and lane 1 the odd ones, in list order, and the two lanes are added
+//! at the end. That order depends on the neighbour lists only, so the sums are the same on any
+//! number of threads and ranks and on any CPU (with or without AVX), and the same, bit for bit,
+//! as those of the two-lane sums before the four-lane ones.
 
 use crate::vector::Vector;
 use std::fmt::Debug;
@@ -384,6 +388,337 @@ mod portable {
     }
 }
 
+/// Several f64 lanes processed by the same instructions: [`F64x2`] or [`F64x4`].
+pub trait Wide: Real {
+    /// The number of lanes.
+    const N: usize;
+    /// The lanes f(0), f(1), ….
+    fn from_fn(f: impl Fn(usize) -> f64) -> Self;
+    /// The lanes added: lane 0 + lane 1 for two, (lane 0 + lane 1) + (lane 2 + lane 3) for four.
+    fn sum(self) -> f64;
+    /// The largest lane (plain comparison).
+    fn largest(self) -> f64;
+    /// The smallest lane (plain comparison).
+    fn smallest(self) -> f64;
+    /// Lane by lane, `then` where this lane is below the same lane of `limit`, else `otherwise`.
+    fn select_below(self, limit: Self, then: Self, otherwise: Self) -> Self;
+}
+
+impl Wide for F64x2 {
+    const N: usize = 2;
+    #[inline(always)]
+    fn from_fn(f: impl Fn(usize) -> f64) -> Self {
+        F64x2::new(f(0), f(1))
+    }
+    #[inline(always)]
+    fn sum(self) -> f64 {
+        F64x2::sum(self)
+    }
+    #[inline(always)]
+    fn largest(self) -> f64 {
+        F64x2::largest(self)
+    }
+    #[inline(always)]
+    fn smallest(self) -> f64 {
+        F64x2::smallest(self)
+    }
+    #[inline(always)]
+    fn select_below(self, limit: Self, then: Self, otherwise: Self) -> Self {
+        F64x2::select_below(self, limit, then, otherwise)
+    }
+}
+
+/// Four f64 lanes: one 256-bit AVX register where the build targets AVX, two [`F64x2`]
+/// elsewhere (the same results, lane by lane).
+#[derive(Copy, Clone, Debug)]
+pub struct F64x4(quad::Quad);
+
+impl Default for F64x4 {
+    #[inline(always)]
+    fn default() -> Self {
+        F64x4::splat(0.0)
+    }
+}
+
+impl F64x4 {
+    /// The lanes.
+    #[inline(always)]
+    pub fn lanes(self) -> [f64; 4] {
+        quad::lanes(self.0)
+    }
+    /// Lanes 0 and 1, and lanes 2 and 3.
+    #[inline(always)]
+    pub fn halves(self) -> [F64x2; 2] {
+        quad::halves(self.0)
+    }
+}
+
+/// A sum over four lanes kept on two: lanes 0 and 1 of the terms are added first, then lanes 2
+/// and 3, so that candidates taken four at a time reach each of the two lanes in the order two
+/// at a time gives (candidates 0, 2, 4, … on lane 0), bit for bit.
+impl AddAssign<F64x4> for F64x2 {
+    #[inline(always)]
+    fn add_assign(&mut self, o: F64x4) {
+        let [lo, hi] = o.halves();
+        *self += lo;
+        *self += hi;
+    }
+}
+/// As the sum ([`F64x2`]'s `AddAssign<F64x4>`).
+impl SubAssign<F64x4> for F64x2 {
+    #[inline(always)]
+    fn sub_assign(&mut self, o: F64x4) {
+        let [lo, hi] = o.halves();
+        *self -= lo;
+        *self -= hi;
+    }
+}
+
+macro_rules! quad_op {
+    ($trait:ident, $method:ident) => {
+        impl $trait for F64x4 {
+            type Output = Self;
+            #[inline(always)]
+            fn $method(self, o: Self) -> Self {
+                F64x4(quad::$method(self.0, o.0))
+            }
+        }
+    };
+}
+quad_op!(Add, add);
+quad_op!(Sub, sub);
+quad_op!(Mul, mul);
+quad_op!(Div, div);
+
+impl Mul<f64> for F64x4 {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, s: f64) -> Self {
+        self * F64x4::splat(s)
+    }
+}
+impl Neg for F64x4 {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        F64x4(quad::neg(self.0))
+    }
+}
+impl AddAssign for F64x4 {
+    #[inline(always)]
+    fn add_assign(&mut self, o: Self) {
+        *self = *self + o;
+    }
+}
+impl SubAssign for F64x4 {
+    #[inline(always)]
+    fn sub_assign(&mut self, o: Self) {
+        *self = *self - o;
+    }
+}
+
+impl Real for F64x4 {
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        F64x4(quad::new([x; 4]))
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F64x4(quad::sqrt(self.0))
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F64x4(quad::abs(self.0))
+    }
+    #[inline(always)]
+    fn map(self, f: impl Fn(f64) -> f64) -> Self {
+        F64x4(quad::new(self.lanes().map(f)))
+    }
+    #[inline(always)]
+    fn select_le(self, limit: f64, then: Self, otherwise: Self) -> Self {
+        let mask = quad::le(self.0, F64x4::splat(limit).0);
+        F64x4(quad::select(mask, then.0, otherwise.0))
+    }
+    #[inline(always)]
+    fn select_lt(self, limit: f64, then: Self, otherwise: Self) -> Self {
+        self.select_below(F64x4::splat(limit), then, otherwise)
+    }
+    #[inline(always)]
+    fn larger(self, y: Self) -> Self {
+        F64x4(quad::larger(self.0, y.0))
+    }
+    #[inline(always)]
+    fn smaller(self, y: Self) -> Self {
+        F64x4(quad::smaller(self.0, y.0))
+    }
+}
+
+impl Wide for F64x4 {
+    const N: usize = 4;
+    #[inline(always)]
+    fn from_fn(f: impl Fn(usize) -> f64) -> Self {
+        F64x4(quad::new([f(0), f(1), f(2), f(3)]))
+    }
+    #[inline(always)]
+    fn sum(self) -> f64 {
+        let [a, b, c, d] = self.lanes();
+        (a + b) + (c + d)
+    }
+    #[inline(always)]
+    fn largest(self) -> f64 {
+        let [a, b, c, d] = self.lanes();
+        a.larger(b).larger(c.larger(d))
+    }
+    #[inline(always)]
+    fn smallest(self) -> f64 {
+        let [a, b, c, d] = self.lanes();
+        a.smaller(b).smaller(c.smaller(d))
+    }
+    #[inline(always)]
+    fn select_below(self, limit: Self, then: Self, otherwise: Self) -> Self {
+        F64x4(quad::select(quad::lt(self.0, limit.0), then.0, otherwise.0))
+    }
+}
+
+#[cfg(not(all(target_arch = "x86_64", target_feature = "avx")))]
+use quad_pairs as quad;
+
+/// The four-lane operations with AVX: one instruction each.
+#[cfg(all(target_arch = "x86_64", target_feature = "avx"))]
+mod quad {
+    use std::arch::x86_64::*;
+    pub type Quad = __m256d;
+
+    /// `pub fn name(x, y) -> Quad`: one AVX instruction (as [`super::sse2`]'s, on four lanes).
+    macro_rules! binary {
+        ($($name:ident = $intrinsic:ident),*) => {$(
+            #[inline(always)]
+            pub fn $name(x: Quad, y: Quad) -> Quad {
+                // SAFETY: the build targets AVX
+                unsafe { $intrinsic(x, y) }
+            }
+        )*};
+    }
+    binary!(
+        add = _mm256_add_pd,
+        sub = _mm256_sub_pd,
+        mul = _mm256_mul_pd,
+        div = _mm256_div_pd,
+        larger = _mm256_max_pd,
+        smaller = _mm256_min_pd
+    );
+    #[inline(always)]
+    pub fn lt(x: Quad, y: Quad) -> Quad {
+        // SAFETY: the build targets AVX
+        unsafe { _mm256_cmp_pd::<_CMP_LT_OS>(x, y) }
+    }
+    #[inline(always)]
+    pub fn le(x: Quad, y: Quad) -> Quad {
+        // SAFETY: the build targets AVX
+        unsafe { _mm256_cmp_pd::<_CMP_LE_OS>(x, y) }
+    }
+    #[inline(always)]
+    pub fn new(x: [f64; 4]) -> Quad {
+        // SAFETY: the build targets AVX
+        unsafe { _mm256_set_pd(x[3], x[2], x[1], x[0]) }
+    }
+    #[inline(always)]
+    pub fn halves(x: Quad) -> [super::F64x2; 2] {
+        // SAFETY: the build targets AVX
+        unsafe {
+            [
+                super::F64x2(_mm256_castpd256_pd128(x)),
+                super::F64x2(_mm256_extractf128_pd::<1>(x)),
+            ]
+        }
+    }
+    #[inline(always)]
+    pub fn lanes(x: Quad) -> [f64; 4] {
+        let mut out = [0.0; 4];
+        // SAFETY: the build targets AVX; `out` holds four f64
+        unsafe { _mm256_storeu_pd(out.as_mut_ptr(), x) };
+        out
+    }
+    #[inline(always)]
+    pub fn neg(x: Quad) -> Quad {
+        // SAFETY: the build targets AVX
+        unsafe { _mm256_xor_pd(x, _mm256_set1_pd(-0.0)) }
+    }
+    #[inline(always)]
+    pub fn sqrt(x: Quad) -> Quad {
+        // SAFETY: the build targets AVX
+        unsafe { _mm256_sqrt_pd(x) }
+    }
+    #[inline(always)]
+    pub fn abs(x: Quad) -> Quad {
+        // SAFETY: the build targets AVX
+        unsafe { _mm256_andnot_pd(_mm256_set1_pd(-0.0), x) }
+    }
+    /// `then` in the lanes of `mask`, `otherwise` in the others.
+    #[inline(always)]
+    pub fn select(mask: Quad, then: Quad, otherwise: Quad) -> Quad {
+        // SAFETY: the build targets AVX
+        unsafe { _mm256_or_pd(_mm256_and_pd(mask, then), _mm256_andnot_pd(mask, otherwise)) }
+    }
+}
+
+/// The four-lane operations without AVX: two [`F64x2`].
+#[cfg(any(test, not(all(target_arch = "x86_64", target_feature = "avx"))))]
+mod quad_pairs {
+    use super::{F64x2, Real};
+    pub type Quad = [F64x2; 2];
+
+    macro_rules! binary {
+        ($($name:ident = $f:expr),*) => {$(
+            #[inline(always)]
+            pub fn $name(x: Quad, y: Quad) -> Quad {
+                let f = $f;
+                [f(x[0], y[0]), f(x[1], y[1])]
+            }
+        )*};
+    }
+    binary!(
+        add = |a, b| a + b,
+        sub = |a, b| a - b,
+        mul = |a, b| a * b,
+        div = |a, b| a / b,
+        larger = F64x2::larger,
+        smaller = F64x2::smaller,
+        lt = |a: F64x2, b: F64x2| F64x2(super::simd::lt(a.0, b.0)),
+        le = |a: F64x2, b: F64x2| F64x2(super::simd::le(a.0, b.0))
+    );
+    #[inline(always)]
+    pub fn new(x: [f64; 4]) -> Quad {
+        [F64x2::new(x[0], x[1]), F64x2::new(x[2], x[3])]
+    }
+    #[inline(always)]
+    pub fn halves(x: Quad) -> [F64x2; 2] {
+        x
+    }
+    #[inline(always)]
+    pub fn lanes(x: Quad) -> [f64; 4] {
+        let ([a, b], [c, d]) = (x[0].lanes(), x[1].lanes());
+        [a, b, c, d]
+    }
+    #[inline(always)]
+    pub fn neg(x: Quad) -> Quad {
+        x.map(|a| -a)
+    }
+    #[inline(always)]
+    pub fn sqrt(x: Quad) -> Quad {
+        x.map(F64x2::sqrt)
+    }
+    #[inline(always)]
+    pub fn abs(x: Quad) -> Quad {
+        x.map(F64x2::abs)
+    }
+    /// `then` in the lanes of `mask`, `otherwise` in the others.
+    #[inline(always)]
+    pub fn select(mask: Quad, then: Quad, otherwise: Quad) -> Quad {
+        [0, 1].map(|k| F64x2(super::simd::select(mask[k].0, then[k].0, otherwise[k].0)))
+    }
+}
+
 /// What the pair terms need of a vector whose components are [`Real`]: a spatial [`Vector`]
 /// (components f64) or [`Lanes`] (components [`F64x2`]).
 pub trait PairVector:
@@ -429,22 +764,30 @@ impl<V: Vector> PairVector for V {
     }
 }
 
-/// Two spatial vectors side by side: component d of both in one [`F64x2`].
+/// Spatial vectors side by side: component d of all in one [`Wide`] (two by default).
 #[derive(Copy, Clone, Debug, Default)]
-pub struct Lanes<V: Vector> {
-    c: [F64x2; 3],
+pub struct Lanes<V: Vector, R: Wide = F64x2> {
+    c: [R; 3],
     _dim: PhantomData<V>,
 }
 
 impl<V: Vector> Lanes<V> {
+    /// The lanes (a, b).
+    #[inline(always)]
+    pub fn new(a: V, b: V) -> Self {
+        Self::gather([a, b])
+    }
+}
+
+impl<V: Vector, R: Wide> Lanes<V, R> {
     /// The lanes with components `c` (those beyond NDIM ignored).
     #[inline(always)]
-    pub fn from_components(c: [F64x2; 3]) -> Self {
+    pub fn from_components(c: [R; 3]) -> Self {
         Self::from_fn(|d| c[d])
     }
     #[inline(always)]
-    fn from_fn(f: impl Fn(usize) -> F64x2) -> Self {
-        let mut c = [F64x2::default(); 3];
+    fn from_fn(f: impl Fn(usize) -> R) -> Self {
+        let mut c = [R::default(); 3];
         for (d, cd) in c.iter_mut().enumerate().take(V::NDIM) {
             *cd = f(d);
         }
@@ -453,17 +796,18 @@ impl<V: Vector> Lanes<V> {
             _dim: PhantomData,
         }
     }
-    /// The lanes (a, b).
+    /// The vectors `v` side by side, one per lane.
     #[inline(always)]
-    pub fn new(a: V, b: V) -> Self {
-        Self::from_fn(|d| F64x2::new(a.get(d), b.get(d)))
+    pub fn gather<const N: usize>(v: [V; N]) -> Self {
+        debug_assert_eq!(N, R::N);
+        Self::from_fn(|d| R::from_fn(|k| v[k].get(d)))
     }
-    /// `a` in both lanes.
+    /// `a` in every lane.
     #[inline(always)]
     pub fn splat(a: V) -> Self {
-        Self::new(a, a)
+        Self::from_fn(|d| R::splat(a.get(d)))
     }
-    /// Lane 0 + lane 1.
+    /// The lanes added ([`Wide::sum`]).
     #[inline(always)]
     pub fn sum(self) -> V {
         let mut v = V::ZERO;
@@ -473,57 +817,75 @@ impl<V: Vector> Lanes<V> {
         v
     }
     #[inline(always)]
-    fn zip(self, o: Self, f: impl Fn(F64x2, F64x2) -> F64x2) -> Self {
+    fn zip(self, o: Self, f: impl Fn(R, R) -> R) -> Self {
         Self::from_fn(|d| f(self.c[d], o.c[d]))
     }
 }
 
-impl<V: Vector> Add for Lanes<V> {
+impl<V: Vector, R: Wide> Add for Lanes<V, R> {
     type Output = Self;
     #[inline(always)]
     fn add(self, o: Self) -> Self {
         self.zip(o, |x, y| x + y)
     }
 }
-impl<V: Vector> Sub for Lanes<V> {
+impl<V: Vector, R: Wide> Sub for Lanes<V, R> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
         self.zip(o, |x, y| x - y)
     }
 }
-impl<V: Vector> Neg for Lanes<V> {
+impl<V: Vector, R: Wide> Neg for Lanes<V, R> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
         Self::from_fn(|d| -self.c[d])
     }
 }
-impl<V: Vector> Mul<F64x2> for Lanes<V> {
+impl<V: Vector, R: Wide> Mul<R> for Lanes<V, R> {
     type Output = Self;
     #[inline(always)]
-    fn mul(self, s: F64x2) -> Self {
+    fn mul(self, s: R) -> Self {
         Self::from_fn(|d| self.c[d] * s)
     }
 }
-impl<V: Vector> AddAssign for Lanes<V> {
+impl<V: Vector, R: Wide> AddAssign for Lanes<V, R> {
     #[inline(always)]
     fn add_assign(&mut self, o: Self) {
         *self = *self + o;
     }
 }
-impl<V: Vector> SubAssign for Lanes<V> {
+/// Four lanes summed on two ([`F64x2`]'s `AddAssign<F64x4>`), component by component.
+impl<V: Vector> AddAssign<Lanes<V, F64x4>> for Lanes<V> {
+    #[inline(always)]
+    fn add_assign(&mut self, o: Lanes<V, F64x4>) {
+        for d in 0..V::NDIM {
+            self.c[d] += o.c[d];
+        }
+    }
+}
+/// As the sum.
+impl<V: Vector> SubAssign<Lanes<V, F64x4>> for Lanes<V> {
+    #[inline(always)]
+    fn sub_assign(&mut self, o: Lanes<V, F64x4>) {
+        for d in 0..V::NDIM {
+            self.c[d] -= o.c[d];
+        }
+    }
+}
+impl<V: Vector, R: Wide> SubAssign for Lanes<V, R> {
     #[inline(always)]
     fn sub_assign(&mut self, o: Self) {
         *self = *self - o;
     }
 }
 
-impl<V: Vector> PairVector for Lanes<V> {
-    type R = F64x2;
+impl<V: Vector, R: Wide> PairVector for Lanes<V, R> {
+    type R = R;
     const NDIM: usize = V::NDIM;
     #[inline(always)]
-    fn dot(self, o: Self) -> F64x2 {
+    fn dot(self, o: Self) -> R {
         let mut s = self.c[0] * o.c[0];
         for d in 1..V::NDIM {
             s += self.c[d] * o.c[d];
@@ -531,11 +893,11 @@ impl<V: Vector> PairVector for Lanes<V> {
         s
     }
     #[inline(always)]
-    fn component(self, d: usize) -> F64x2 {
+    fn component(self, d: usize) -> R {
         self.c[d]
     }
     #[inline(always)]
-    fn from_components(c: [F64x2; 3]) -> Self {
+    fn from_components(c: [R; 3]) -> Self {
         Lanes::from_components(c)
     }
 }
@@ -607,6 +969,77 @@ mod tests {
                 assert_eq!(p::mask_lanes(p::lt(two(x), two(y))), [x0 < y0, y0 < x0]);
             }
         }
+    }
+
+    /// `lane` on four lanes gives, lane by lane, the bits `alone` gives on each value, both
+    /// for [`F64x4`] and for the four lanes as two [`F64x2`] (the build without AVX).
+    fn agrees4(
+        lane: impl Fn(F64x4, F64x4) -> F64x4,
+        pairs: impl Fn(quad_pairs::Quad, quad_pairs::Quad) -> quad_pairs::Quad,
+        alone: impl Fn(f64, f64) -> f64,
+    ) {
+        let same =
+            |got: f64, want: f64| got.to_bits() == want.to_bits() || got.is_nan() && want.is_nan();
+        for &x0 in &X {
+            for &y0 in &X {
+                let x = [x0, -y0, y0 * 0.5, 3.0];
+                let y = [y0, x0, -1.0, x0];
+                let want: [f64; 4] = std::array::from_fn(|k| alone(x[k], y[k]));
+                let got = lane(F64x4::from_fn(|k| x[k]), F64x4::from_fn(|k| y[k])).lanes();
+                let got2 = quad_pairs::lanes(pairs(quad_pairs::new(x), quad_pairs::new(y)));
+                for k in 0..4 {
+                    assert!(same(got[k], want[k]), "{x0}, {y0}, lane {k}");
+                    assert!(same(got2[k], want[k]), "{x0}, {y0}, lane {k} (pairs)");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn every_lane_operation_on_four_lanes_is_the_scalar_one_lane_by_lane() {
+        use quad_pairs as p;
+        agrees4(|x, y| x + y, p::add, |x, y| x + y);
+        agrees4(|x, y| x - y, p::sub, |x, y| x - y);
+        agrees4(|x, y| x * y, p::mul, |x, y| x * y);
+        agrees4(|x, y| x / y, p::div, |x, y| x / y);
+        agrees4(|x, _| -x, |x, _| p::neg(x), |x, _| -x);
+        agrees4(|x, _| x.sqrt(), |x, _| p::sqrt(x), |x, _| x.sqrt());
+        agrees4(|x, _| x.abs(), |x, _| p::abs(x), |x, _| x.abs());
+        agrees4(|x, y| x.larger(y), p::larger, |x, y| x.larger(y));
+        agrees4(|x, y| x.smaller(y), p::smaller, |x, y| x.smaller(y));
+        let sel = |x: p::Quad, y| p::select(p::lt(x, p::new([1.5; 4])), x, y);
+        agrees4(
+            |x, y| x.select_lt(1.5, x, y),
+            sel,
+            |x, y| x.select_lt(1.5, x, y),
+        );
+        let sel = |x: p::Quad, y| p::select(p::le(x, p::new([1.5; 4])), x, y);
+        agrees4(
+            |x, y| x.select_le(1.5, x, y),
+            sel,
+            |x, y| x.select_le(1.5, x, y),
+        );
+        let cos = |x: p::Quad, _| x.map(|h| Real::map(h, f64::cos));
+        agrees4(|x, _| x.map(f64::cos), cos, |x, _| x.cos());
+    }
+
+    #[test]
+    fn four_lanes_summed_on_two_add_lanes_0_and_1_then_2_and_3() {
+        let (a, b, c, d) = (1e16, 1.0, -1e16, 3.0);
+        let four = F64x4::from_fn(|k| [a, b, c, d][k]);
+        let mut two = F64x2::new(0.5, 0.25);
+        two += four;
+        assert_eq!(two.lanes(), [(0.5 + a) + c, (0.25 + b) + d]);
+        two -= four;
+        assert_eq!(
+            two.lanes(),
+            [(((0.5 + a) + c) - a) - c, (((0.25 + b) + d) - b) - d]
+        );
+        assert_eq!(four.halves().map(|h| h.lanes()), [[a, b], [c, d]]);
+        let pairs = quad_pairs::halves(quad_pairs::new([a, b, c, d]));
+        assert_eq!(pairs.map(|h| h.lanes()), [[a, b], [c, d]]);
+        assert_eq!(Wide::sum(four), (a + b) + (c + d));
+        assert_eq!((four.largest(), four.smallest()), (a, c));
     }
 
     #[test]

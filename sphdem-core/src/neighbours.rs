@@ -11,7 +11,7 @@
 //! the candidates within a much thinner skin ([`NEAR_SKIN`] for the SPH sums), which the sums
 //! run through while [`still_near`] says they hold. The grid knows nothing of SPH.
 
-use crate::lanes::{F64x2, Lanes, PairVector, Real};
+use crate::lanes::{F64x2, F64x4, Lanes, PairVector, Real};
 use crate::vector::Vector;
 use rayon::prelude::*;
 
@@ -232,6 +232,24 @@ pub(crate) fn in_pairs<T>(items: &[T], mut f: impl FnMut([&T; 2], [bool; 2])) {
     }
     if let [last] = pairs.remainder() {
         f([last, last], [true, false]);
+    }
+}
+
+/// Call `f` with the items four at a time and how many of the four are items: ([w, x, y, z],
+/// 4), and for a count that is not a multiple of four a last group ([x, …], n), n = 1, 2 or 3,
+/// whose lanes from n on repeat its last item and are to be replaced by the caller's pads.
+#[inline(always)]
+pub(crate) fn in_quads<T>(items: &[T], mut f: impl FnMut([&T; 4], usize)) {
+    let mut quads = items.chunks_exact(4);
+    for q in quads.by_ref() {
+        f([&q[0], &q[1], &q[2], &q[3]], 4);
+    }
+    let rest = quads.remainder();
+    if let Some(last) = rest.last() {
+        f(
+            [0, 1, 2, 3].map(|k| rest.get(k).unwrap_or(last)),
+            rest.len(),
+        );
     }
 }
 
@@ -513,28 +531,48 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
         !self.candidates.as_slice().is_empty()
     }
 
-    /// Call `f` with every candidate, unfiltered, two at a time side by side: ([b, b'], r_ab in
-    /// lanes, |r_ab|² in lanes), in candidate order, an odd count completed by `pad` at
-    /// r_ab = (h_a, 0, 0) (a pad that adds nothing to the sums, a weightless copy of the
-    /// particle say, leaves them unchanged). For lists whose candidates beyond the support add
-    /// exactly nothing: the [`NearLists`], in sums of terms proportional to ∇W, which vanishes
-    /// there. No test, so no branch and no misprediction in the pair loops.
+    /// Call `f` with every candidate, unfiltered, four at a time side by side: ([b₀, b₁, b₂,
+    /// b₃], r_ab in lanes, |r_ab|² in lanes), in candidate order. For lists whose candidates
+    /// beyond the support add exactly nothing: the [`NearLists`], in sums of terms proportional
+    /// to ∇W, which vanishes there. No test, so no branch and no misprediction in the pair
+    /// loops.
+    ///
+    /// The sums are kept on two lanes (`F64x2 += F64x4` adds lanes 0 and 1, then 2 and 3), so
+    /// candidates 0, 2, 4, … reach lane 0 and 1, 3, 5, … lane 1, one after the other, and a
+    /// last group of one, two or three is (c, pad, ·, ·), (c, c′, ·, ·) or (c, c′, c″, pad): the
+    /// sums are those of two at a time, an odd count completed by `pad` at r_ab = (h_a, 0, 0)
+    /// (a weightless copy of the particle say, whose terms are zeros), bit for bit. `·` is
+    /// `pad` beyond the support, at r_ab = (2·support·h_a, 0, 0): its terms are exact zeros too
+    /// (added to a sum that starts at +0, they change no bit), and no test over the
+    /// neighbours (|r_ab| < support·h) accepts it.
     #[inline(always)]
-    pub fn candidate_pairs<'b>(self, pad: &'b P, mut f: impl FnMut([&'b P; 2], Lanes<V>, F64x2))
-    where
+    pub fn candidate_quads<'b>(
+        self,
+        pad: &'b P,
+        mut f: impl FnMut([&'b P; 4], Lanes<V, F64x4>, F64x4),
+    ) where
         'a: 'b,
     {
-        let pad_dr = V::from_slice(&[self.h, 0.0, 0.0]);
-        in_pairs(self.candidates.as_slice(), |j, keep| {
-            let b0 = self.candidate(*j[0]);
-            let (b1, dr1) = if keep[1] {
-                let b1 = self.candidate(*j[1]);
-                (b1, self.r - b1.position())
-            } else {
-                (pad, pad_dr)
-            };
-            let dr = Lanes::new(self.r - b0.position(), dr1);
-            f([b0, b1], dr, dr.dot(dr));
+        let odd = V::from_slice(&[self.h, 0.0, 0.0]);
+        let beyond = V::from_slice(&[2.0 * self.support2.sqrt() * self.h, 0.0, 0.0]);
+        in_quads(self.candidates.as_slice(), |j, count| {
+            let b = [0, 1, 2, 3].map(|k| {
+                if k < count {
+                    self.candidate(*j[k])
+                } else {
+                    pad
+                }
+            });
+            let dr = Lanes::gather([0, 1, 2, 3].map(|k| {
+                if k < count {
+                    self.r - b[k].position()
+                } else if k == count && k % 2 == 1 {
+                    odd
+                } else {
+                    beyond
+                }
+            }));
+            f(b, dr, dr.dot(dr));
         });
     }
 }
@@ -561,7 +599,7 @@ impl<V: Vector> Located<V> for Point<V> {
 /// [`VerletLists`] within (1 + skin)·support·max(h_a, h_b), in candidate order, and the points
 /// they were built from. With the SPH sums' skin [`NEAR_SKIN`] (the default), about 1.1
 /// candidates per neighbour instead of the Verlet lists' 1.5, so the pair sums run through them
-/// unfiltered ([`Neighbours::candidate_pairs`]) while they [`hold`](NearLists::hold), and they
+/// unfiltered ([`Neighbours::candidate_quads`]) while they [`hold`](NearLists::hold), and they
 /// are rebuilt, from the Verlet lists, when they do not.
 #[derive(Clone, Debug)]
 pub struct NearLists<V: Vector> {

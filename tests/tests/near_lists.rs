@@ -4,7 +4,7 @@
 
 use glam::DVec2;
 use sphdem_core::kernel::{KernelShape, Wendland};
-use sphdem_core::lanes::PairVector;
+use sphdem_core::lanes::{F64x2, F64x4, PairVector, Real, Wide};
 use sphdem_core::neighbours::{
     equal_smoothing_lengths, still_near, CellGrid, NearLists, Neighbours, VerletLists, NEAR_SKIN,
 };
@@ -86,18 +86,18 @@ fn near_lists_are_the_verlet_candidates_within_the_near_skin_in_order() {
 }
 
 #[test]
-fn candidate_pairs_yield_every_candidate_in_order_and_pad_an_odd_count() {
+fn candidate_quads_yield_every_candidate_in_order_and_pad_the_last_group() {
     let (states, lists) = scattered(0.04, 0.5);
-    let mut odd = 0;
+    let mut tails = [0; 4];
     for (i, a) in states.iter().enumerate() {
         let pad = a.weightless();
         let mut seen = Vec::new();
-        neighbours(&lists, &states, i).candidate_pairs(&pad, |b, dr, r2| {
+        neighbours(&lists, &states, i).candidate_quads(&pad, |b, dr, r2| {
             let (x, y, r2) = (dr.component(0).lanes(), dr.component(1).lanes(), r2.lanes());
-            seen.extend([0, 1].map(|k| (b[k], DVec2::new(x[k], y[k]), r2[k])));
+            seen.extend([0, 1, 2, 3].map(|k| (b[k], DVec2::new(x[k], y[k]), r2[k])));
         });
         let candidates = lists.of(i);
-        assert_eq!(seen.len(), candidates.len().next_multiple_of(2));
+        assert_eq!(seen.len(), candidates.len().next_multiple_of(4));
         for (&(b, dr, r2), &j) in seen.iter().zip(candidates) {
             let expected = &states[j as usize];
             assert!(std::ptr::eq(b, expected), "particle {i}: candidate order");
@@ -106,13 +106,72 @@ fn candidate_pairs_yield_every_candidate_in_order_and_pad_an_odd_count() {
                 (a.r - expected.r, (a.r - expected.r).length_squared())
             );
         }
-        if let Some(&(b, dr, r2)) = seen.get(candidates.len()) {
-            odd += 1;
-            assert!(std::ptr::eq(b, &pad), "the last of an odd count is the pad");
-            assert_eq!((dr, r2), (DVec2::new(a.h, 0.0), a.h * a.h));
+        // the last group: after an odd count the pad two at a time puts there (at h), then pads
+        // beyond the support (2·support·h, support 2)
+        let n = candidates.len();
+        tails[n % 4] += 1;
+        for (k, &(b, dr, r2)) in seen.iter().enumerate().skip(n) {
+            assert!(std::ptr::eq(b, &pad), "particle {i}: lane {k} is the pad");
+            let x = if k == n && n % 2 == 1 { a.h } else { 4.0 * a.h };
+            assert_eq!(
+                (dr, r2),
+                (DVec2::new(x, 0.0), x * x),
+                "particle {i}, lane {k}"
+            );
         }
     }
-    assert!(odd > 0, "some particles have an odd number of candidates");
+    assert!(
+        tails.iter().all(|&t| t > 0),
+        "every length of last group: {tails:?}"
+    );
+}
+
+#[test]
+fn sums_over_quads_kept_on_two_lanes_are_those_two_at_a_time_bit_for_bit() {
+    // masses that make every sum's rounding depend on its order
+    let (mut states, lists) = scattered(0.04, 0.5);
+    let mut rnd = uniform(7);
+    for s in &mut states {
+        s.mass = 0.1 + rnd();
+    }
+    let term = |b: &EndState<DVec2>, r2: f64, h: f64| b.mass * Wendland::k(r2.sqrt() * (1.0 / h));
+    for (i, a) in states.iter().enumerate() {
+        let pad = a.weightless();
+        let (mut sum, mut diff) = (F64x2::splat(0.0), F64x2::splat(0.0));
+        neighbours(&lists, &states, i).candidate_quads(&pad, |b, _, r2| {
+            let t = F64x4::from_fn(|k| b[k].mass) * Wendland::k(r2.sqrt() * (1.0 / a.h));
+            sum += t;
+            diff -= t;
+        });
+        // two at a time: candidates 0, 2, 4, … on lane 0 and 1, 3, 5, … on lane 1, an odd
+        // count completed by the pad at h
+        let (mut lanes, mut lanes_diff) = ([0.0f64; 2], [0.0f64; 2]);
+        let mut add = |k: usize, t: f64| {
+            lanes[k % 2] += t;
+            lanes_diff[k % 2] -= t;
+        };
+        let candidates = lists.of(i);
+        for (k, &j) in candidates.iter().enumerate() {
+            let b = &states[j as usize];
+            add(k, term(b, (a.r - b.r).length_squared(), a.h));
+        }
+        if candidates.len() % 2 == 1 {
+            add(1, term(&pad, a.h * a.h, a.h));
+        }
+        let (got, got_diff) = (sum.lanes(), diff.lanes());
+        for k in 0..2 {
+            assert_eq!(
+                got[k].to_bits(),
+                lanes[k].to_bits(),
+                "particle {i}, lane {k}"
+            );
+            assert_eq!(
+                got_diff[k].to_bits(),
+                lanes_diff[k].to_bits(),
+                "particle {i}, lane {k}"
+            );
+        }
+    }
 }
 
 #[test]

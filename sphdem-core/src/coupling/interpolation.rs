@@ -16,7 +16,7 @@ use crate::cross::CrossLists;
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
 use crate::kernel::{KernelValue, Normalised};
-use crate::lanes::{F64x2, Lanes, Real};
+use crate::lanes::{F64x2, F64x4, Lanes, Real, Wide};
 use crate::neighbours::Located;
 use crate::particle::Particle;
 use glam::DVec3;
@@ -108,16 +108,16 @@ pub fn fluid_at_grains<K: Normalised<DVec3>, C: Normalised<DVec3>>(
         let zero = F64x2::splat(0.0);
         let (mut s, mut eps, mut sc) = (zero, zero, zero);
         let (mut u, mut stress) = (Lanes::<DVec3>::default(), Lanes::<DVec3>::default());
-        near.for_pairs(&pad, |[b0, b1], _, r2| {
+        near.for_quads(&pad, |b, _, r2| {
             let r = r2.sqrt();
-            let (k0, k1) = (b0.kernel, b1.kernel);
-            let w = F64x2::new(k0.w_scale, k1.w_scale) * K::k(r * F64x2::new(k0.inv_h, k1.inv_h));
-            let volume = F64x2::new(b0.volume, b1.volume);
+            let w = F64x4::from_fn(|k| b[k].kernel.w_scale)
+                * K::k(r * F64x4::from_fn(|k| b[k].kernel.inv_h));
+            let volume = F64x4::from_fn(|k| b[k].volume);
             let vw = volume * w;
             s += vw;
-            u += Lanes::new(b0.v, b1.v) * vw;
-            eps += F64x2::new(b0.porosity, b1.porosity) * vw;
-            stress += Lanes::new(b0.stress, b1.stress) * w;
+            u += Lanes::gather(b.map(|b| b.v)) * vw;
+            eps += F64x4::from_fn(|k| b[k].porosity) * vw;
+            stress += Lanes::gather(b.map(|b| b.stress)) * w;
             sc += volume * coupling.w::<C, _>(r);
         });
         let s = s.sum();

@@ -12,7 +12,7 @@ use crate::cross::CrossLists;
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
 use crate::kernel::{KernelValue, Normalised};
-use crate::lanes::{F64x2, Real};
+use crate::lanes::{F64x2, F64x4, Real, Wide};
 use crate::particle::Particle;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -58,8 +58,8 @@ pub fn porosity<K: Normalised<DVec3>>(
     let pad = Solid::default();
     fluid.gather_cross(solids, lists, out, |_, _, near| {
         let mut solid = F64x2::splat(0.0);
-        near.for_pairs(&pad, |[b0, b1], _, r2| {
-            solid += F64x2::new(b0.volume, b1.volume) * kernel.w::<K, _>(r2.sqrt());
+        near.for_quads(&pad, |b, _, r2| {
+            solid += F64x4::from_fn(|k| b[k].volume) * kernel.w::<K, _>(r2.sqrt());
         });
         1.0 - solid.sum()
     });

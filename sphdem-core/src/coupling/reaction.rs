@@ -72,8 +72,8 @@ pub fn reaction<K: Normalised<DVec3>>(
     let pad = Reacting::default();
     fluid.gather_cross(grains, lists, out, |_, a, near| {
         let mut sum = Lanes::<DVec3>::default();
-        near.for_pairs(&pad, |[b0, b1], _, r2| {
-            sum += Lanes::new(b0.share, b1.share) * kernel.w::<K, _>(r2.sqrt());
+        near.for_quads(&pad, |b, _, r2| {
+            sum += Lanes::gather(b.map(|b| b.share)) * kernel.w::<K, _>(r2.sqrt());
         });
         -sum.sum() / a.dens
     });

@@ -16,7 +16,7 @@ use crate::cross::CrossLists;
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
 use crate::kernel::{KernelValue, Normalised};
-use crate::lanes::{F64x2, Lanes, Real};
+use crate::lanes::{F64x2, F64x4, Lanes, Real, Wide};
 use crate::particle::Particle;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -66,11 +66,11 @@ pub fn separate_drags<K: Normalised<DVec3>, D: DragLaw>(
     fluid.gather_cross(solids, lists, out, |_, p, near| {
         let (mut weight, mut dw) = (F64x2::splat(0.0), F64x2::splat(0.0));
         let mut vw = Lanes::<DVec3>::default();
-        near.for_pairs(&pad, |[b0, b1], _, r2| {
-            let w = F64x2::new(b0.volume, b1.volume) * kernel.w::<K, _>(r2.sqrt());
+        near.for_quads(&pad, |b, _, r2| {
+            let w = F64x4::from_fn(|k| b[k].volume) * kernel.w::<K, _>(r2.sqrt());
             weight += w;
-            dw += F64x2::new(b0.d, b1.d) * w;
-            vw += Lanes::new(b0.v, b1.v) * w;
+            dw += F64x4::from_fn(|k| b[k].d) * w;
+            vw += Lanes::gather(b.map(|b| b.v)) * w;
         });
         let weight = weight.sum();
         if weight <= 0.0 {

@@ -8,11 +8,11 @@
 //! A particle that takes no part in the SPH sums (not `sph` or `sphBoundary`) is put at infinity,
 //! so the neighbour test |r_ab| < support·h never accepts it and the sums need no kind check.
 //!
-//! The same structs hold two neighbours side by side ([`Lanes`]) for the sums that run two pairs
-//! per instruction; a neighbour list of odd length is completed by a weightless copy of the
-//! particle itself, whose every contribution is exactly zero.
+//! The same structs hold four neighbours side by side ([`Lanes`]) for the sums that run four
+//! pairs per instruction; a neighbour list whose length is not a multiple of four is completed
+//! by weightless copies of the particle itself, whose every contribution is exactly zero.
 
-use crate::lanes::{F64x2, Lanes, PairVector};
+use crate::lanes::{Lanes, PairVector, Wide};
 use crate::neighbours::Located;
 use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
 use crate::sph::pressure::own_factor;
@@ -78,21 +78,6 @@ impl<V: Vector> ForceState<V> {
     }
 }
 
-impl<V: Vector> ForceState<Lanes<V>> {
-    /// The states of `a` and `b` side by side (position left out: the sums use r_ab).
-    #[inline(always)]
-    pub fn lanes(a: &ForceState<V>, b: &ForceState<V>) -> Self {
-        ForceState {
-            r: Lanes::default(),
-            vhat: Lanes::new(a.vhat, b.vhat),
-            h: F64x2::new(a.h, b.h),
-            mass: F64x2::new(a.mass, b.mass),
-            dens: F64x2::new(a.dens, b.dens),
-            pressure: F64x2::new(a.pressure, b.pressure),
-        }
-    }
-}
-
 /// A neighbour as the end-of-step sum (continuity, shifting gradients) sees it (80 bytes in 2D).
 #[derive(Copy, Clone, Debug, Default)]
 #[repr(C)]
@@ -139,18 +124,33 @@ impl<V: Vector> EndState<V> {
     }
 }
 
-impl<V: Vector> EndState<Lanes<V>> {
-    /// The states of `a` and `b` side by side (position left out: the sums use r_ab).
+impl<V: Vector, R: Wide> ForceState<Lanes<V, R>> {
+    /// The states `s` side by side, one per lane (position left out: the sums use r_ab).
     #[inline(always)]
-    pub fn lanes(a: &EndState<V>, b: &EndState<V>) -> Self {
+    pub fn gather<const N: usize>(s: [&ForceState<V>; N]) -> Self {
+        ForceState {
+            r: Lanes::default(),
+            vhat: Lanes::gather(s.map(|s| s.vhat)),
+            h: R::from_fn(|k| s[k].h),
+            mass: R::from_fn(|k| s[k].mass),
+            dens: R::from_fn(|k| s[k].dens),
+            pressure: R::from_fn(|k| s[k].pressure),
+        }
+    }
+}
+
+impl<V: Vector, R: Wide> EndState<Lanes<V, R>> {
+    /// The states `s` side by side, one per lane (position left out: the sums use r_ab).
+    #[inline(always)]
+    pub fn gather<const N: usize>(s: [&EndState<V>; N]) -> Self {
         EndState {
             r: Lanes::default(),
-            vhat: Lanes::new(a.vhat, b.vhat),
-            v: Lanes::new(a.v, b.v),
-            h: F64x2::new(a.h, b.h),
-            mass: F64x2::new(a.mass, b.mass),
-            vol: F64x2::new(a.vol, b.vol),
-            dens: F64x2::new(a.dens, b.dens),
+            vhat: Lanes::gather(s.map(|s| s.vhat)),
+            v: Lanes::gather(s.map(|s| s.v)),
+            h: R::from_fn(|k| s[k].h),
+            mass: R::from_fn(|k| s[k].mass),
+            vol: R::from_fn(|k| s[k].vol),
+            dens: R::from_fn(|k| s[k].dens),
         }
     }
 }
