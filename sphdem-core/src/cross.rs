@@ -121,6 +121,17 @@ impl<V: Vector> CrossLists<V> {
         true
     }
 
+    /// The candidates of A's local particle `i`: indices of B's particles ([`ParticleData::all`]),
+    /// in the order the sums take them.
+    pub fn of(&self, i: usize) -> &[u32] {
+        self.lists.of(i)
+    }
+
+    /// The lists' radius (the sum's; the candidates reach the skin beyond it).
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
     /// The candidates of A's local particle `i` at `r` among the entries `b`.
     #[inline(always)]
     pub fn candidates<'a, Q: Located<V>>(

@@ -109,7 +109,7 @@ pub struct Simulation<S: Scheme> {
     _scheme: PhantomData<S>,
 }
 
-/// The symmetrised pair quantities of (a, b) for kernel `K` (of one pair, or of two side by side),
+/// The symmetrised pair quantities of (a, b) for kernel `K` (of one pair, or of several side by side),
 /// with a's kernel factors `ka` (h_a included) and velocity `vhat_a`, b's smoothing length `h_b`
 /// and velocity `vhat_b`: ∇W_ab = r_ab (F(r, h_a) + F(r, h_b))/2 and h̄ = (h_a + h_b)/2, and the
 /// one-sided factors [F(r, h_a), F(r, h_b)] (for `VAR_H`). With `EQUAL_H` (h_b = h_a for every
@@ -589,45 +589,45 @@ impl<S: Scheme> Simulation<S> {
                 }
                 // four neighbours per instruction: a's state in every lane, its neighbours side by side
                 let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x4>();
-                let (a2, pad) = (
+                let (a4, pad) = (
                     ForceState::<Lanes<S::V, F64x4>>::gather([a; 4]),
                     a.weightless(),
                 );
-                let reach2_a = support2 * a2.h * a2.h;
+                let reach2_a = support2 * a4.h * a4.h;
                 let (mut fp, mut fv) = (Lanes::<S::V>::default(), Lanes::<S::V>::default());
                 let (mut vsig, mut hbar) = (F64x4::splat(0.0), F64x4::splat(a.h));
                 neighbours.candidate_quads(&pad, |b4, dr, r2| {
                     let b = ForceState::<Lanes<S::V, F64x4>>::gather(b4);
                     let r = r2.sqrt();
                     let (pr, [f_a, f_b]) =
-                        pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r);
+                        pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a4.vhat, b.h, b.vhat, dr, r);
                     let anticlumping = if S::ANTICLUMPING {
                         Some(<S::Kernel as KernelShape>::k(r / pr.hbar) * inv_w_psep)
                     } else {
                         None
                     };
                     fp += if S::VAR_H {
-                        let (own_a, own_b) = (a2.pressure, b.pressure);
+                        let (own_a, own_b) = (a4.pressure, b.pressure);
                         grad_h::pressure_term(&pr, f_a, f_b, b.mass, own_a, own_b, anticlumping)
                     } else {
                         pressure_term(
                             &pr,
                             b.mass,
-                            a2.pressure,
+                            a4.pressure,
                             b.pressure,
-                            a2.dens,
+                            a4.dens,
                             b.dens,
                             S::LIQ_DEM,
                             anticlumping,
                         )
                     };
-                    let (accel, v) = S::Viscosity::accel(&pr, a2.dens, b.dens, b.mass, &visc);
+                    let (accel, v) = S::Viscosity::accel(&pr, a4.dens, b.dens, b.mass, &visc);
                     fv += accel;
                     // the neighbours among the candidates (the others add zero to the forces)
                     let reach2 = if EQUAL_H {
                         reach2_a
                     } else {
-                        let h = b.h.larger(a2.h);
+                        let h = b.h.larger(a4.h);
                         support2 * h * h
                     };
                     // plain comparisons (neither can be NaN here): f64::max/min's NaN handling
@@ -690,7 +690,7 @@ impl<S: Scheme> Simulation<S> {
             // four neighbours per instruction: a's state in every lane, its neighbours side by side
             let k = ScaledKernel::new::<S::Kernel, S::V>(a.h);
             let ka = k.splat::<F64x4>();
-            let (a2, pad) = (
+            let (a4, pad) = (
                 EndState::<Lanes<S::V, F64x4>>::gather([a; 4]),
                 a.weightless(),
             );
@@ -702,7 +702,7 @@ impl<S: Scheme> Simulation<S> {
                 let b = EndState::<Lanes<S::V, F64x4>>::gather(b4);
                 let r = r2.sqrt();
                 let (pr, [f_a, _]) =
-                    pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a2.vhat, b.h, b.vhat, dr, r);
+                    pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a4.vhat, b.h, b.vhat, dr, r);
                 let grad_w = continuity_gradient::<S, _>(&pr, f_a);
                 let grad_w = if S::CORRECTED_GRADIENT {
                     l.apply(grad_w)
@@ -711,7 +711,7 @@ impl<S: Scheme> Simulation<S> {
                 };
                 dddt += dddt_term(&Pair { grad_w, ..pr }, b.mass);
                 if S::DELTA_SPH.is_some() {
-                    let d = diffusion_term(&pr, a2.dens, b.dens, b.vol, delta_c);
+                    let d = diffusion_term(&pr, a4.dens, b.dens, b.vol, delta_c);
                     if S::VAR_H {
                         diffusion += d;
                     } else {
@@ -722,7 +722,7 @@ impl<S: Scheme> Simulation<S> {
                     omega_sum += omega_term::<S::Kernel, S::V, _>(&ka, r, b.mass);
                 }
                 if S::PARTICLE_SHIFTING {
-                    shift.add(&pr, b.vol, a2.v - b.v, a2.dens - b.dens);
+                    shift.add(&pr, b.vol, a4.v - b.v, a4.dens - b.dens);
                 }
             });
             if S::VAR_H {

@@ -1,4 +1,4 @@
-//! Four neighbours per instruction: the pair terms are written once over a scalar type
+//! Four neighbours per instruction (where the build targets AVX): the pair terms are written once over a scalar type
 //! [`Real`] and a vector type [`PairVector`], and run either on one pair (f64 and the spatial
 //! [`Vector`]) or on several side by side ([`F64x2`], [`F64x4`] and [`Lanes`], the same quantity
 //! for two or four neighbours). On x86-64 an [`F64x2`] is one 128-bit SSE2 register (SSE2 is
@@ -451,6 +451,11 @@ impl F64x4 {
     pub fn halves(self) -> [F64x2; 2] {
         quad::halves(self.0)
     }
+    /// Whether each lane is below the same lane of `y`.
+    #[inline(always)]
+    pub fn lanes_below(self, y: Self) -> [bool; 4] {
+        quad::mask_lanes(quad::lt(self.0, y.0))
+    }
 }
 
 /// A sum over four lanes kept on two: lanes 0 and 1 of the terms are added first, then lanes 2
@@ -660,6 +665,13 @@ mod quad {
         // SAFETY: the build targets AVX
         unsafe { _mm256_or_pd(_mm256_and_pd(mask, then), _mm256_andnot_pd(mask, otherwise)) }
     }
+    /// The lanes of `mask` that are set.
+    #[inline(always)]
+    pub fn mask_lanes(mask: Quad) -> [bool; 4] {
+        // SAFETY: the build targets AVX
+        let bits = unsafe { _mm256_movemask_pd(mask) };
+        [0, 1, 2, 3].map(|k| bits & (1 << k) != 0)
+    }
 }
 
 /// The four-lane operations without AVX: two [`F64x2`].
@@ -717,10 +729,16 @@ mod quad_pairs {
     pub fn select(mask: Quad, then: Quad, otherwise: Quad) -> Quad {
         [0, 1].map(|k| F64x2(super::simd::select(mask[k].0, then[k].0, otherwise[k].0)))
     }
+    /// The lanes of `mask` that are set.
+    #[inline(always)]
+    pub fn mask_lanes(mask: Quad) -> [bool; 4] {
+        let [lo, hi] = mask.map(|m| super::simd::mask_lanes(m.0));
+        [lo[0], lo[1], hi[0], hi[1]]
+    }
 }
 
 /// What the pair terms need of a vector whose components are [`Real`]: a spatial [`Vector`]
-/// (components f64) or [`Lanes`] (components [`F64x2`]).
+/// (components f64) or [`Lanes`] (components [`F64x2`] or [`F64x4`]).
 pub trait PairVector:
     Copy
     + Debug
@@ -799,7 +817,7 @@ impl<V: Vector, R: Wide> Lanes<V, R> {
     /// The vectors `v` side by side, one per lane.
     #[inline(always)]
     pub fn gather<const N: usize>(v: [V; N]) -> Self {
-        debug_assert_eq!(N, R::N);
+        const { assert!(N == R::N, "one vector per lane") };
         Self::from_fn(|d| R::from_fn(|k| v[k].get(d)))
     }
     /// `a` in every lane.
@@ -1040,6 +1058,24 @@ mod tests {
         assert_eq!(pairs.map(|h| h.lanes()), [[a, b], [c, d]]);
         assert_eq!(Wide::sum(four), (a + b) + (c + d));
         assert_eq!((four.largest(), four.smallest()), (a, c));
+    }
+
+    #[test]
+    fn four_lanes_below_compare_lane_by_lane() {
+        use quad_pairs as p;
+        for &x0 in &X {
+            for &y0 in &X {
+                let (x, y) = ([x0, y0, -x0, 1.5], [y0, x0, 1.5, -y0]);
+                let want: [bool; 4] = std::array::from_fn(|k| x[k] < y[k]);
+                let (x4, y4) = (F64x4::from_fn(|k| x[k]), F64x4::from_fn(|k| y[k]));
+                assert_eq!(x4.lanes_below(y4), want, "{x0}, {y0}");
+                assert_eq!(
+                    p::mask_lanes(p::lt(p::new(x), p::new(y))),
+                    want,
+                    "{x0}, {y0}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -11,7 +11,7 @@
 //! the candidates within a much thinner skin ([`NEAR_SKIN`] for the SPH sums), which the sums
 //! run through while [`still_near`] says they hold. The grid knows nothing of SPH.
 
-use crate::lanes::{F64x2, F64x4, Lanes, PairVector, Real};
+use crate::lanes::{F64x4, Lanes, PairVector, Real, Wide};
 use crate::vector::Vector;
 use rayon::prelude::*;
 
@@ -222,19 +222,6 @@ pub struct VerletLists {
     builds: u64,
 }
 
-/// Call `f` with the items two at a time, for a test on two lanes: ([x, y], [true, true]), and
-/// for an odd count a last ([z, z], [true, false]), whose second lane is to be ignored.
-#[inline(always)]
-pub(crate) fn in_pairs<T>(items: &[T], mut f: impl FnMut([&T; 2], [bool; 2])) {
-    let mut pairs = items.chunks_exact(2);
-    for two in pairs.by_ref() {
-        f([&two[0], &two[1]], [true, true]);
-    }
-    if let [last] = pairs.remainder() {
-        f([last, last], [true, false]);
-    }
-}
-
 /// Call `f` with the items four at a time and how many of the four are items: ([w, x, y, z],
 /// 4), and for a count that is not a multiple of four a last group ([x, …], n), n = 1, 2 or 3,
 /// whose lanes from n on repeat its last item and are to be replaced by the caller's pads.
@@ -254,12 +241,12 @@ pub(crate) fn in_quads<T>(items: &[T], mut f: impl FnMut([&T; 4], usize)) {
 }
 
 /// Append the kept ones of `n` items to `list`, in order, without a branch: `write(slots, kept)`
-/// is called with n + 1 free slots (one more, for the ignored lane of [`in_pairs`]) and must store
-/// every item it sees at `slots[*kept]`, advancing `kept` only for the kept ones.
+/// is called with n + 3 free slots (three more, for the ignored lanes of [`in_quads`]) and must
+/// store every item it sees at `slots[*kept]`, advancing `kept` only for the kept ones.
 #[inline(always)]
 fn append_kept(list: &mut Vec<u32>, n: usize, write: impl FnOnce(&mut [u32], &mut usize)) {
     let base = list.len();
-    list.resize(base + n + 1, 0);
+    list.resize(base + n + 3, 0);
     let mut kept = 0;
     write(&mut list[base..], &mut kept);
     list.truncate(base + kept);
@@ -348,21 +335,21 @@ impl VerletLists {
         point: impl Fn(usize) -> V + Sync,
         radius: f64,
     ) {
-        let r2max = F64x2::splat(radius * radius);
+        let r2max = F64x4::splat(radius * radius);
         self.fill(grid.entries.len(), &mut vec![(); n], |i, list| {
             let r = point(i);
             let rows = grid.rows(r);
             for &(a, b) in &rows.ranges[..rows.len] {
                 let cells = &grid.entries[a as usize..b as usize];
-                // entries are tested two at a time (two lanes)
+                // entries are tested four at a time (four lanes)
                 append_kept(list, cells.len(), |slots, kept| {
-                    in_pairs(cells, |e, keep| {
-                        let dr = Lanes::splat(r) - Lanes::new(e[0].r, e[1].r);
+                    in_quads(cells, |e, count| {
+                        let dr = Lanes::<V, F64x4>::splat(r) - Lanes::gather(e.map(|e| e.r));
                         let near = dr.dot(dr).lanes_below(r2max);
-                        for k in 0..2 {
+                        for k in 0..4 {
                             slots[*kept] = e[k].index;
                             let other = !SAME || e[k].index as usize != i;
-                            *kept += usize::from(near[k] && other && keep[k]);
+                            *kept += usize::from(near[k] && other && k < count);
                         }
                     })
                 });
@@ -498,27 +485,27 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     }
 
     /// Append to `list` the candidates within (1 + `skin`)·support·max(h_a, h_b), in candidate
-    /// order, testing two at a time (two lanes), without a branch. With `EQUAL_H` every
+    /// order, testing four at a time (four lanes), without a branch. With `EQUAL_H` every
     /// candidate that can pass has h_b = h_a (see [`equal_smoothing_lengths`]), so h_b is not
     /// read.
     #[inline(always)]
     fn list_near<const EQUAL_H: bool>(self, skin: f64, list: &mut Vec<u32>) {
-        let (ra, ha) = (Lanes::splat(self.r), F64x2::splat(self.h));
-        let near2 = F64x2::splat(self.support2 * (1.0 + skin) * (1.0 + skin));
+        let (ra, ha) = (Lanes::<V, F64x4>::splat(self.r), F64x4::splat(self.h));
+        let near2 = F64x4::splat(self.support2 * (1.0 + skin) * (1.0 + skin));
         let candidates = self.candidates.as_slice();
         append_kept(list, candidates.len(), |slots, kept| {
-            in_pairs(candidates, |j, keep| {
-                let b = [self.candidate(*j[0]), self.candidate(*j[1])];
-                let dr = ra - Lanes::new(b[0].position(), b[1].position());
+            in_quads(candidates, |j, count| {
+                let b = j.map(|j| self.candidate(*j));
+                let dr = ra - Lanes::gather(b.map(|b| b.position()));
                 let h = if EQUAL_H {
                     ha
                 } else {
-                    F64x2::new(b[0].smoothing_length(), b[1].smoothing_length()).larger(ha)
+                    F64x4::from_fn(|k| b[k].smoothing_length()).larger(ha)
                 };
                 let close = dr.dot(dr).lanes_below(near2 * h * h);
-                for k in 0..2 {
+                for k in 0..4 {
                     slots[*kept] = *j[k];
-                    *kept += usize::from(close[k] && keep[k]);
+                    *kept += usize::from(close[k] && k < count);
                 }
             })
         });

@@ -9,6 +9,7 @@ use sphdem_core::cross::CrossLists;
 use sphdem_core::dem::particle::DemParticle;
 use sphdem_core::dem::placement::{add_random_dem_particles, Grains};
 use sphdem_core::kernel::{Normalised, Wendland};
+use sphdem_core::lanes::PairVector;
 use sphdem_core::prelude::*;
 use sphdem_tests::lattice;
 
@@ -102,4 +103,47 @@ fn cross_sums_are_bit_identical_on_one_and_two_threads() {
         pool.install(|| solid_fraction(0.08))
     };
     assert_eq!(run(1), run(2));
+}
+
+#[test]
+fn cross_candidates_come_four_at_a_time_in_list_order_the_last_group_padded() {
+    let hc = 0.08;
+    let (a, b) = species(hc);
+    let mut lists = CrossLists::default();
+    lists.build(&a, &b, 2.0 * hc);
+    let mut packed = Vec::new();
+    solids(&b, &mut packed);
+    let pad = Default::default();
+    let mut tails = [0; 4];
+    for (i, p) in a.locals().iter().enumerate() {
+        let mut seen = Vec::new();
+        lists
+            .candidates(i, p.r, &packed)
+            .for_quads(&pad, |q, dr, r2| {
+                let c = [0, 1, 2].map(|d| dr.component(d).lanes());
+                let r2 = r2.lanes();
+                seen.extend((0..4).map(|k| (q[k], DVec3::new(c[0][k], c[1][k], c[2][k]), r2[k])));
+            });
+        let list = lists.of(i);
+        assert_eq!(seen.len(), list.len().next_multiple_of(4));
+        for (&(q, dr, r2), &j) in seen.iter().zip(list) {
+            let expected = &packed[j as usize];
+            assert!(std::ptr::eq(q, expected), "particle {i}: candidate order");
+            let want = p.r - expected.r;
+            assert_eq!((dr, r2), (want, want.dot(want)), "particle {i}");
+        }
+        tails[list.len() % 4] += 1;
+        let radius = lists.radius();
+        for &(q, dr, r2) in &seen[list.len()..] {
+            assert!(
+                std::ptr::eq(q, &pad),
+                "particle {i}: the last group is padded"
+            );
+            assert_eq!((dr, r2), (DVec3::new(radius, 0.0, 0.0), radius * radius));
+        }
+    }
+    assert!(
+        tails.iter().all(|&t| t > 0),
+        "every length of last group: {tails:?}"
+    );
 }

@@ -128,18 +128,22 @@ fn candidate_quads_yield_every_candidate_in_order_and_pad_the_last_group() {
 
 #[test]
 fn sums_over_quads_kept_on_two_lanes_are_those_two_at_a_time_bit_for_bit() {
-    // masses that make every sum's rounding depend on its order
+    // masses that make every sum's rounding depend on its order, and terms of both signs (the
+    // x component of r_ab, as in a kernel gradient)
     let (mut states, lists) = scattered(0.04, 0.5);
     let mut rnd = uniform(7);
     for s in &mut states {
         s.mass = 0.1 + rnd();
     }
-    let term = |b: &EndState<DVec2>, r2: f64, h: f64| b.mass * Wendland::k(r2.sqrt() * (1.0 / h));
+    let term = |b: &EndState<DVec2>, dr: DVec2, h: f64| {
+        dr.x * b.mass * Wendland::k(dr.length_squared().sqrt() * (1.0 / h))
+    };
     for (i, a) in states.iter().enumerate() {
         let pad = a.weightless();
         let (mut sum, mut diff) = (F64x2::splat(0.0), F64x2::splat(0.0));
-        neighbours(&lists, &states, i).candidate_quads(&pad, |b, _, r2| {
-            let t = F64x4::from_fn(|k| b[k].mass) * Wendland::k(r2.sqrt() * (1.0 / a.h));
+        neighbours(&lists, &states, i).candidate_quads(&pad, |b, dr, r2| {
+            let mass = F64x4::from_fn(|k| b[k].mass);
+            let t = dr.component(0) * mass * Wendland::k(r2.sqrt() * (1.0 / a.h));
             sum += t;
             diff -= t;
         });
@@ -153,10 +157,10 @@ fn sums_over_quads_kept_on_two_lanes_are_those_two_at_a_time_bit_for_bit() {
         let candidates = lists.of(i);
         for (k, &j) in candidates.iter().enumerate() {
             let b = &states[j as usize];
-            add(k, term(b, (a.r - b.r).length_squared(), a.h));
+            add(k, term(b, a.r - b.r, a.h));
         }
         if candidates.len() % 2 == 1 {
-            add(1, term(&pad, a.h * a.h, a.h));
+            add(1, term(&pad, DVec2::new(a.h, 0.0), a.h));
         }
         let (got, got_diff) = (sum.lanes(), diff.lanes());
         for k in 0..2 {

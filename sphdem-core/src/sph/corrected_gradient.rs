@@ -29,7 +29,7 @@ use crate::lanes::{PairVector, Real};
 use std::ops::SubAssign;
 
 /// The sums of one particle's correction matrix, M = −Σ_b V_b ∇_a W_ab ⊗ r_ab, for one pair or
-/// two side by side.
+/// several side by side.
 #[derive(Copy, Clone, Debug, Default)]
 pub struct CorrectionSums<W: PairVector> {
     m: [[W::R; 3]; 3],
@@ -88,7 +88,7 @@ impl GradientCorrection {
         invert(s.m, V::NDIM).map_or(Self::IDENTITY, |l| GradientCorrection { l })
     }
 
-    /// L·g, for one vector or two side by side.
+    /// L·g, for one vector or several side by side.
     #[inline(always)]
     pub fn apply<W: PairVector>(&self, g: W) -> W {
         let mut c = [W::R::splat(0.0); 3];

@@ -45,7 +45,7 @@ pub fn smoothing_length(hfac: f64, mass: f64, dens: f64, ndim: usize) -> f64 {
     }
 }
 
-/// The contribution of b to Σ_b m_b ∂W_ab(h_a)/∂h_a (for one pair or two side by side), with
+/// The contribution of b to Σ_b m_b ∂W_ab(h_a)/∂h_a (for one pair or several side by side), with
 /// a's kernel factors `ka`.
 #[inline(always)]
 pub fn omega_term<K: KernelShape, V: Vector, R: Real>(ka: &ScaledKernel<R>, r: R, m_b: R) -> R {

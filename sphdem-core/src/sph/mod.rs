@@ -16,7 +16,7 @@ use crate::lanes::PairVector;
 
 /// What every pair term needs about a pair (a, b): r_ab, |r_ab|, v̂_ab, the symmetrised kernel
 /// gradient ∇_a W_ab = ½[∇W(h_a) + ∇W(h_b)] and h̄ = (h_a + h_b)/2. For one pair (`V` a spatial
-/// vector) or two side by side (`V` = [`crate::lanes::Lanes`]).
+/// vector) or several side by side (`V` = [`crate::lanes::Lanes`]).
 #[derive(Copy, Clone, Debug)]
 pub struct Pair<V: PairVector> {
     /// r_ab = r_a − r_b.

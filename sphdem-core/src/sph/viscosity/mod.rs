@@ -59,7 +59,7 @@ pub trait Viscosity<V: Vector>: Send + Sync + 'static {
     /// The viscous timestep limit is dt ≤ DIFFUSION_FACTOR·h̄²/ν.
     const DIFFUSION_FACTOR: f64;
     /// (acceleration on a due to b, signal velocity v_sig for the CFL limit 0.6·h̄/v_sig), for
-    /// one pair or two side by side.
+    /// one pair or several side by side.
     fn accel<W: PairVector>(
         pair: &Pair<W>,
         rho_a: W::R,
