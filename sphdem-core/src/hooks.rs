@@ -13,6 +13,12 @@ use crate::vector::Vector;
 /// owners' fields leaves the ghosts stale until the next refresh, which the next stage does;
 /// [`ParticleData::sync_ghosts`] refreshes them at once.
 pub trait CustomSim<V: Vector> {
+    /// False if [`CustomSim::before_end`] does nothing: the kick's pass then also makes the end
+    /// stage's half drift, one pass over the particles fewer.
+    const BEFORE_END: bool = true;
+    /// False if [`CustomSim::after_end`] does nothing: the end stage's last pass then checks
+    /// each particle's state for a blow-up, instead of a pass of its own after the hook.
+    const AFTER_END: bool = true;
     /// Before the first half drift: the state at the end of the last step (t = t_n), as
     /// after_end left it.
     fn before_start(&mut self, _data: &mut ParticleData<V>) {}
@@ -62,7 +68,10 @@ pub trait CustomOutput<V: Vector> {
 #[derive(Copy, Clone, Debug, Default)]
 pub struct NoHooks;
 
-impl<V: Vector> CustomSim<V> for NoHooks {}
+impl<V: Vector> CustomSim<V> for NoHooks {
+    const BEFORE_END: bool = false;
+    const AFTER_END: bool = false;
+}
 impl<V: Vector> CustomOutput<V> for NoHooks {}
 
 /// A uniform body acceleration g on every fluid particle (the seed's addGravity, section 4):
@@ -75,6 +84,8 @@ pub struct Gravity<V> {
 }
 
 impl<V: Vector> CustomSim<V> for Gravity<V> {
+    const BEFORE_END: bool = false;
+    const AFTER_END: bool = false;
     fn before_middle(&mut self, data: &mut ParticleData<V>) {
         let g = self.g;
         data.traverse(

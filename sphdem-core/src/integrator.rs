@@ -39,6 +39,7 @@ use crate::neighbours::{equal_smoothing_lengths, Located, NearLists};
 use crate::params::Params;
 use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
 use crate::scheme::Scheme;
+use crate::species::Species;
 use crate::sph::continuity::dddt_term;
 use crate::sph::corrected_gradient::{CorrectionSums, GradientCorrection};
 use crate::sph::density_diffusion::diffusion_term;
@@ -151,6 +152,15 @@ fn continuity_gradient<S: Scheme, W: crate::lanes::PairVector>(pair: &Pair<W>, f
     }
 }
 
+/// The end stage's half drift of particle `p` (fluid and SPH-boundary particles move with v̂),
+/// `half` = δ1/2.
+#[inline(always)]
+fn half_drift<V: Vector>(p: &mut Particle<V>, half: f64) {
+    if if_sph_or_sph_boundary(p) {
+        p.r += p.vhat * half;
+    }
+}
+
 /// With `VAR_H`, h = HFAC (m/ρ)^{1/d} for every local particle in the SPH sums.
 fn follow_density<S: Scheme>(data: &mut ParticleData<S::V>, hfac: f64) {
     if S::VAR_H {
@@ -238,18 +248,26 @@ impl<S: Scheme> Simulation<S> {
     /// and viscous sums, timestep) →
     /// after_forces → **kick** → before_end → **end** (½ drift, refresh, continuity, shifting) →
     /// after_end.
-    pub fn step(&mut self, hooks: &mut impl CustomSim<S::V>) -> Result<(), SimError> {
+    ///
+    /// With hooks that do nothing there ([`CustomSim::BEFORE_END`], [`CustomSim::AFTER_END`])
+    /// the kick's pass also makes the end's half drift, and the end's last pass checks the
+    /// state for a blow-up: the same arithmetic in fewer passes.
+    pub fn step<H: CustomSim<S::V>>(&mut self, hooks: &mut H) -> Result<(), SimError> {
         let t0 = Instant::now();
         hooks.before_start(&mut self.data);
         self.start()?;
         hooks.before_middle(&mut self.data);
         let dt_force = self.forces()?;
         hooks.after_forces(&mut self.data);
-        self.kick(dt_force.min(hooks.timestep_limit()));
+        self.kick(dt_force.min(hooks.timestep_limit()), !H::BEFORE_END);
         hooks.before_end(&mut self.data);
-        self.end()?;
+        let sound = self.end(H::BEFORE_END, !H::AFTER_END)?;
         hooks.after_end(&mut self.data);
-        self.data.check_finite()?;
+        // (the end's pass found every owner's state finite where it checked)
+        let sound = H::AFTER_END || self.data.halo().min_all(f64::from(u8::from(sound))) == 1.0;
+        if !sound || H::AFTER_END {
+            self.data.check_finite()?;
+        }
         self.data.globals.timers.step += t0.elapsed().as_secs_f64();
         Ok(())
     }
@@ -304,44 +322,53 @@ impl<S: Scheme> Simulation<S> {
     }
 
     /// The kick stage: the new timestep (agreed on all ranks; `dt_force` is this rank's limit)
-    /// and the kick with the midpoint accelerations.
-    fn kick(&mut self, dt_force: f64) {
+    /// and the kick with the midpoint accelerations; with `drift`, the end stage's half drift
+    /// follows each particle's kick in the same pass.
+    fn kick(&mut self, dt_force: f64, drift: bool) {
         let t0 = Instant::now();
         let g = &self.data.globals;
         let p = &self.params;
         let dt = self.data.halo().min_all(dt_force).min(p.output_interval());
         let kick = 0.5 * (g.dt + dt);
         let damp = if g.time < p.damptime { 0.98 } else { 1.0 };
+        let half = 0.5 * dt;
         self.data.locals_mut().par_iter_mut().for_each(|p| {
             if p.iam == Kind::Sph {
                 p.v = (p.v0 + p.f * kick) * damp;
                 p.vhat = p.v;
+            }
+            if drift {
+                half_drift(p, half);
             }
         });
         self.data.globals.dt = dt;
         self.data.globals.timers.force += t0.elapsed().as_secs_f64();
     }
 
-    /// Second half drift, rebuild, continuity (and the shifting sums, from the same neighbours),
-    /// density update, shift.
-    fn end(&mut self) -> Result<(), SimError> {
+    /// Second half drift (with `drift`; else the kick made it), rebuild, continuity (and the
+    /// shifting sums, from the same neighbours), density update, shift. With `check`, returns
+    /// whether every owner's state is finite afterwards (the test of
+    /// [`ParticleData::check_finite`], in the last pass); else true.
+    fn end(&mut self, drift: bool, check: bool) -> Result<bool, SimError> {
         let half = 0.5 * self.data.globals.dt;
-        self.data.locals_mut().par_iter_mut().for_each(|p| {
-            if if_sph_or_sph_boundary(p) {
-                p.r += p.vhat * half;
-            }
-        });
+        if drift {
+            self.data
+                .locals_mut()
+                .par_iter_mut()
+                .for_each(|p| half_drift(p, half));
+        }
         self.data.globals.time += half;
         self.timed_rebuild()?;
         let t0 = Instant::now();
         self.compute_dddt();
         let coeff = self.params.shifting;
         let max_len = 0.2 * self.params.psep;
-        self.data
+        let sound = self
+            .data
             .locals_mut()
             .par_iter_mut()
             .zip(self.end_sums.par_iter())
-            .for_each(|(p, sum)| {
+            .map(|(p, sum)| {
                 p.dddt = sum.dddt;
                 if if_sph_or_sph_boundary(p) {
                     p.dens += p.dddt * half;
@@ -357,7 +384,9 @@ impl<S: Scheme> Simulation<S> {
                     p.dens += dr.dot(s.grad_dens);
                     p.r += dr;
                 }
-            });
+                !check || p.unsound().is_none()
+            })
+            .reduce(|| true, |a, b| a && b);
         follow_density::<S>(&mut self.data, self.params.hfac);
         if S::PARTICLE_SHIFTING || S::VAR_H {
             // hooks after the step see ghosts at their owners' shifted positions and new h
@@ -365,7 +394,7 @@ impl<S: Scheme> Simulation<S> {
         }
         self.data.globals.step += 1;
         self.data.globals.timers.continuity += t0.elapsed().as_secs_f64();
-        Ok(())
+        Ok(sound)
     }
 
     fn timed_rebuild(&mut self) -> Result<(), SimError> {

@@ -118,3 +118,85 @@ fn blow_up_names_step_time_and_tag_and_keeps_the_last_restart() {
     assert!(r.globals.time >= 0.01 && r.globals.time < time);
     assert!(!naming::restart_vtu(&out, 2, 0).exists());
 }
+
+/// A Taylor–Green run of `case` on one process.
+fn taylor_green_sim(case: &Case) -> Simulation<TaylorGreen> {
+    let params = taylor_green::params(case);
+    let halo = SerialHalo::new(params.boundaries::<DVec2>());
+    let particles = taylor_green::initial_particles(case);
+    Simulation::<TaylorGreen>::new(particles, params, Globals::default(), Box::new(halo)).unwrap()
+}
+
+/// Hooks that do nothing but do not say so: the step keeps the kick, the second half drift and
+/// the blow-up check in passes of their own.
+struct Unfused;
+impl CustomSim<DVec2> for Unfused {}
+
+#[test]
+fn hooks_that_say_they_do_nothing_fuse_passes_and_change_no_bit() {
+    const { assert!(!<NoHooks as CustomSim<DVec2>>::BEFORE_END) };
+    const { assert!(!<NoHooks as CustomSim<DVec2>>::AFTER_END) };
+    let case = Case {
+        nx: 16,
+        ..Default::default()
+    };
+    let (mut fused, mut unfused) = (taylor_green_sim(&case), taylor_green_sim(&case));
+    for _ in 0..40 {
+        fused.step(&mut NoHooks).unwrap();
+        unfused.step(&mut Unfused).unwrap();
+    }
+    assert_eq!(
+        fused.globals().time.to_bits(),
+        unfused.globals().time.to_bits()
+    );
+    assert!(fused.globals().time > 0.0);
+    let bits = |s: &Simulation<TaylorGreen>| -> Vec<[u64; 5]> {
+        let b = |v: DVec2| v.x.to_bits() ^ v.y.to_bits().rotate_left(1);
+        let each = |p: &Particle<DVec2>| [b(p.r), b(p.v), b(p.vhat), b(p.f), p.dens.to_bits()];
+        s.data.locals().iter().map(each).collect()
+    };
+    assert_eq!(bits(&fused), bits(&unfused));
+    assert_eq!(fused.data.locals(), unfused.data.locals());
+}
+
+/// Makes particle tag 42's density NaN after the forces of step 5 (so the positions stay
+/// finite and only the end's check can find it); `FUSED` says the hooks before and after the
+/// end do nothing.
+struct PoisonDensity<const FUSED: bool>;
+impl<const FUSED: bool> CustomSim<DVec2> for PoisonDensity<FUSED> {
+    const BEFORE_END: bool = !FUSED;
+    const AFTER_END: bool = !FUSED;
+    fn after_forces(&mut self, data: &mut ParticleData<DVec2>) {
+        if data.globals.step == 5 {
+            data.traverse(
+                |p: &mut Particle<DVec2>, _| p.dens = f64::NAN,
+                |p| p.tag == 42,
+            );
+        }
+    }
+}
+
+#[test]
+fn a_state_made_non_finite_is_found_in_its_step_by_the_end_pass_as_by_the_check_after_it() {
+    let case = Case {
+        nx: 16,
+        ..Default::default()
+    };
+    let stop =
+        |mut sim: Simulation<TaylorGreen>,
+         step: &mut dyn FnMut(&mut Simulation<TaylorGreen>) -> Result<(), SimError>| {
+            (0..10)
+                .find_map(|_| step(&mut sim).err())
+                .map(|e| e.to_string())
+        };
+    let fused = stop(taylor_green_sim(&case), &mut |s| {
+        s.step(&mut PoisonDensity::<true>)
+    });
+    let unfused = stop(taylor_green_sim(&case), &mut |s| {
+        s.step(&mut PoisonDensity::<false>)
+    });
+    let fused = fused.expect("the fused run stops");
+    // the sixth step (the globals count five steps done while it runs)
+    assert!(fused.contains("blew up at step 6,"), "{fused}");
+    assert_eq!(Some(fused), unfused);
+}

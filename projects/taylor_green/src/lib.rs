@@ -210,7 +210,10 @@ impl Hooks {
     }
 }
 
-impl CustomSim<Vect> for Hooks {}
+impl CustomSim<Vect> for Hooks {
+    const BEFORE_END: bool = false;
+    const AFTER_END: bool = false;
+}
 
 impl CustomOutput<Vect> for Hooks {
     fn calc_output(&mut self, data: &mut ParticleData<Vect>) {

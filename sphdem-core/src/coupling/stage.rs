@@ -436,6 +436,7 @@ fn extreme_grains<S: DemScheme>(dem: &DemSimulation<S>) -> (f64, f64) {
 }
 
 impl<C: CouplingScheme, H: CustomSim<DVec3>> CustomSim<DVec3> for Coupling<C, H> {
+    const BEFORE_END: bool = H::BEFORE_END;
     fn before_start(&mut self, data: &mut ParticleData<DVec3>) {
         self.hooks.before_start(data);
     }
