@@ -377,13 +377,20 @@ impl<V: Vector, P: Species<V>> ParticleData<V, P> {
         self.r_build.len() == self.n_local && 2.0 * moved < self.skin
     }
 
-    /// Apply `f` to every particle, ghosts included (for purely local updates such as the
-    /// equation of state, which then need no ghost synchronisation).
-    pub fn for_each_all<F>(&mut self, f: F)
+    /// Apply `update` to every particle, ghosts included (a purely local update such as the
+    /// equation of state, which then needs no ghost synchronisation), and fill `packed` with
+    /// `pack(p)` of each updated particle, as [`ParticleData::pack`] does, in the same pass.
+    pub fn update_and_pack<Q, U, F>(&mut self, packed: &mut Vec<Q>, update: U, pack: F)
     where
-        F: Fn(&mut P) + Sync + Send,
+        Q: Send,
+        U: Fn(&mut P) + Sync + Send,
+        F: Fn(&P) -> Q + Sync + Send,
     {
-        self.particles.par_iter_mut().for_each(f);
+        packed.clear();
+        packed.par_extend(self.particles.par_iter_mut().map(|p| {
+            update(p);
+            pack(p)
+        }));
     }
 
     /// Refresh every ghost from its owner (positions included).

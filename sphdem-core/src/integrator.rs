@@ -409,17 +409,17 @@ impl<S: Scheme> Simulation<S> {
     fn compute_forces(&mut self) -> f64 {
         let p = &self.params;
         let (prb, refd, gamma) = (p.prb, p.refd, Exponent::new(p.gamma));
-        self.data.for_each_all(|q| {
+        let eos = |q: &mut Particle<S::V>| {
             let intrinsic = if S::LIQ_DEM {
                 q.dens / q.porosity
             } else {
                 q.dens
             };
             q.press = tait_pressure(intrinsic, prb, refd, gamma)
-        });
+        };
         let mut states = std::mem::take(&mut self.force_states);
         let pack = |p: &Particle<S::V>| ForceState::of(p, S::LIQ_DEM, S::DUMMY_WALLS, S::VAR_H);
-        self.data.pack(&mut states, pack);
+        self.data.update_and_pack(&mut states, eos, pack);
         self.hold_near_lists(&states);
         if S::DUMMY_WALLS {
             self.extrapolate_walls();
