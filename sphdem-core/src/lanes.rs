@@ -163,48 +163,49 @@ impl F64x2 {
     }
 }
 
-macro_rules! lane_op {
-    ($trait:ident, $method:ident) => {
-        impl $trait for F64x2 {
+/// The arithmetic of a lane type `$t` (a newtype over a register of module `$m`): +, −, ×, ÷,
+/// × f64, negation, += and −=, each one operation of `$m` on all lanes at once.
+macro_rules! lane_arithmetic {
+    ($t:ident, $m:ident) => {
+        lane_arithmetic!(@binary $t, $m, Add add, Sub sub, Mul mul, Div div);
+        impl Mul<f64> for $t {
             type Output = Self;
             #[inline(always)]
-            fn $method(self, o: Self) -> Self {
-                F64x2(simd::$method(self.0, o.0))
+            fn mul(self, s: f64) -> Self {
+                self * <$t as Real>::splat(s)
+            }
+        }
+        impl Neg for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn neg(self) -> Self {
+                $t($m::neg(self.0))
+            }
+        }
+        impl AddAssign for $t {
+            #[inline(always)]
+            fn add_assign(&mut self, o: Self) {
+                *self = *self + o;
+            }
+        }
+        impl SubAssign for $t {
+            #[inline(always)]
+            fn sub_assign(&mut self, o: Self) {
+                *self = *self - o;
             }
         }
     };
+    (@binary $t:ident, $m:ident, $($trait:ident $method:ident),*) => {$(
+        impl $trait for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn $method(self, o: Self) -> Self {
+                $t($m::$method(self.0, o.0))
+            }
+        }
+    )*};
 }
-lane_op!(Add, add);
-lane_op!(Sub, sub);
-lane_op!(Mul, mul);
-lane_op!(Div, div);
-
-impl Mul<f64> for F64x2 {
-    type Output = Self;
-    #[inline(always)]
-    fn mul(self, s: f64) -> Self {
-        self * F64x2::splat(s)
-    }
-}
-impl Neg for F64x2 {
-    type Output = Self;
-    #[inline(always)]
-    fn neg(self) -> Self {
-        F64x2(simd::neg(self.0))
-    }
-}
-impl AddAssign for F64x2 {
-    #[inline(always)]
-    fn add_assign(&mut self, o: Self) {
-        *self = *self + o;
-    }
-}
-impl SubAssign for F64x2 {
-    #[inline(always)]
-    fn sub_assign(&mut self, o: Self) {
-        *self = *self - o;
-    }
-}
+lane_arithmetic!(F64x2, simd);
 
 impl Real for F64x2 {
     #[inline(always)]
@@ -479,48 +480,7 @@ impl SubAssign<F64x4> for F64x2 {
     }
 }
 
-macro_rules! quad_op {
-    ($trait:ident, $method:ident) => {
-        impl $trait for F64x4 {
-            type Output = Self;
-            #[inline(always)]
-            fn $method(self, o: Self) -> Self {
-                F64x4(quad::$method(self.0, o.0))
-            }
-        }
-    };
-}
-quad_op!(Add, add);
-quad_op!(Sub, sub);
-quad_op!(Mul, mul);
-quad_op!(Div, div);
-
-impl Mul<f64> for F64x4 {
-    type Output = Self;
-    #[inline(always)]
-    fn mul(self, s: f64) -> Self {
-        self * F64x4::splat(s)
-    }
-}
-impl Neg for F64x4 {
-    type Output = Self;
-    #[inline(always)]
-    fn neg(self) -> Self {
-        F64x4(quad::neg(self.0))
-    }
-}
-impl AddAssign for F64x4 {
-    #[inline(always)]
-    fn add_assign(&mut self, o: Self) {
-        *self = *self + o;
-    }
-}
-impl SubAssign for F64x4 {
-    #[inline(always)]
-    fn sub_assign(&mut self, o: Self) {
-        *self = *self - o;
-    }
-}
+lane_arithmetic!(F64x4, quad);
 
 impl Real for F64x4 {
     #[inline(always)]
