@@ -247,6 +247,46 @@ impl Real for F64x2 {
 
 #[cfg(not(target_arch = "x86_64"))]
 use portable as simd;
+/// The lane operations SSE2 and AVX share, one instruction each on a register of type `$reg`
+/// (`$reg` and the intrinsics of one instruction set): add, sub, mul, div; `larger`, `smaller`
+/// (MAXPD, MINPD: x where x > y, x < y, else y, so y where either is NaN); neg and abs (the
+/// sign bit flipped, cleared); sqrt; select (`then` in the lanes of `mask`, `otherwise` in the
+/// others).
+#[cfg(target_arch = "x86_64")]
+macro_rules! x86_lane_ops {
+    ($reg:ty; $($name:ident = $intrinsic:ident),*; sqrt = $sqrt:ident, set1 = $set1:ident,
+     xor = $xor:ident, and = $and:ident, andnot = $andnot:ident, or = $or:ident) => {
+        $(
+            #[inline(always)]
+            pub fn $name(x: $reg, y: $reg) -> $reg {
+                // SAFETY: the build targets the instruction set (SSE2 is the x86-64 baseline,
+                // the AVX module is compiled only where the build targets AVX)
+                unsafe { $intrinsic(x, y) }
+            }
+        )*
+        #[inline(always)]
+        pub fn neg(x: $reg) -> $reg {
+            // SAFETY: as above
+            unsafe { $xor(x, $set1(-0.0)) }
+        }
+        #[inline(always)]
+        pub fn sqrt(x: $reg) -> $reg {
+            // SAFETY: as above
+            unsafe { $sqrt(x) }
+        }
+        #[inline(always)]
+        pub fn abs(x: $reg) -> $reg {
+            // SAFETY: as above
+            unsafe { $andnot($set1(-0.0), x) }
+        }
+        #[inline(always)]
+        pub fn select(mask: $reg, then: $reg, otherwise: $reg) -> $reg {
+            // SAFETY: as above
+            unsafe { $or($and(mask, then), $andnot(mask, otherwise)) }
+        }
+    };
+}
+
 /// The lane operations on x86-64: SSE2 intrinsics.
 #[cfg(target_arch = "x86_64")]
 use sse2 as simd;
@@ -256,30 +296,12 @@ mod sse2 {
     use std::arch::x86_64::*;
     pub type Pair = __m128d;
 
-    /// `pub fn name(x, y) -> Pair`: one SSE2 instruction on two pairs of lanes (`lt`, `le`: all
-    /// ones in the lanes where x < y, x ≤ y; `larger`, `smaller`: MAXPD and MINPD, x where x > y,
-    /// x < y, else y, so y where either is NaN).
-    macro_rules! binary {
-        ($($name:ident = $intrinsic:ident),*) => {$(
-            #[inline(always)]
-            pub fn $name(x: Pair, y: Pair) -> Pair {
-                // SAFETY: SSE2 (x86-64 baseline)
-                unsafe { $intrinsic(x, y) }
-            }
-        )*};
-    }
-    binary!(
-        add = _mm_add_pd,
-        sub = _mm_sub_pd,
-        mul = _mm_mul_pd,
-        div = _mm_div_pd
-    );
-    binary!(
-        lt = _mm_cmplt_pd,
-        le = _mm_cmple_pd,
-        larger = _mm_max_pd,
-        smaller = _mm_min_pd
-    );
+    // `lt`, `le`: all ones in the lanes where x < y, x ≤ y
+    x86_lane_ops!(Pair;
+        add = _mm_add_pd, sub = _mm_sub_pd, mul = _mm_mul_pd, div = _mm_div_pd,
+        lt = _mm_cmplt_pd, le = _mm_cmple_pd, larger = _mm_max_pd, smaller = _mm_min_pd;
+        sqrt = _mm_sqrt_pd, set1 = _mm_set1_pd,
+        xor = _mm_xor_pd, and = _mm_and_pd, andnot = _mm_andnot_pd, or = _mm_or_pd);
 
     #[inline(always)]
     pub fn new(a: f64, b: f64) -> Pair {
@@ -291,27 +313,6 @@ mod sse2 {
         // SAFETY: SSE2 (x86-64 baseline)
         unsafe { [_mm_cvtsd_f64(x), _mm_cvtsd_f64(_mm_unpackhi_pd(x, x))] }
     }
-    #[inline(always)]
-    pub fn neg(x: Pair) -> Pair {
-        // SAFETY: SSE2 (x86-64 baseline)
-        unsafe { _mm_xor_pd(x, _mm_set1_pd(-0.0)) }
-    }
-    #[inline(always)]
-    pub fn sqrt(x: Pair) -> Pair {
-        // SAFETY: SSE2 (x86-64 baseline)
-        unsafe { _mm_sqrt_pd(x) }
-    }
-    #[inline(always)]
-    pub fn abs(x: Pair) -> Pair {
-        // SAFETY: SSE2 (x86-64 baseline)
-        unsafe { _mm_andnot_pd(_mm_set1_pd(-0.0), x) }
-    }
-    /// `then` in the lanes of `mask`, `otherwise` in the others.
-    #[inline(always)]
-    pub fn select(mask: Pair, then: Pair, otherwise: Pair) -> Pair {
-        // SAFETY: SSE2 (x86-64 baseline)
-        unsafe { _mm_or_pd(_mm_and_pd(mask, then), _mm_andnot_pd(mask, otherwise)) }
-    }
     /// The lanes of `mask` that are set.
     #[inline(always)]
     pub fn mask_lanes(mask: Pair) -> [bool; 2] {
@@ -321,34 +322,72 @@ mod sse2 {
     }
 }
 
+/// The lane operations of a pair of `$elem`s (two f64 lanes, or two [`F64x2`] making four),
+/// element by element: add, sub, mul, div, `larger`, `smaller`, neg, sqrt and abs.
+#[cfg(any(test, not(all(target_arch = "x86_64", target_feature = "avx"))))]
+macro_rules! pair_lane_ops {
+    ($elem:ty) => {
+        #[inline(always)]
+        fn zip(x: [$elem; 2], y: [$elem; 2], f: impl Fn($elem, $elem) -> $elem) -> [$elem; 2] {
+            [f(x[0], y[0]), f(x[1], y[1])]
+        }
+        #[inline(always)]
+        pub fn add(x: [$elem; 2], y: [$elem; 2]) -> [$elem; 2] {
+            zip(x, y, |a, b| a + b)
+        }
+        #[inline(always)]
+        pub fn sub(x: [$elem; 2], y: [$elem; 2]) -> [$elem; 2] {
+            zip(x, y, |a, b| a - b)
+        }
+        #[inline(always)]
+        pub fn mul(x: [$elem; 2], y: [$elem; 2]) -> [$elem; 2] {
+            zip(x, y, |a, b| a * b)
+        }
+        #[inline(always)]
+        pub fn div(x: [$elem; 2], y: [$elem; 2]) -> [$elem; 2] {
+            zip(x, y, |a, b| a / b)
+        }
+        #[inline(always)]
+        pub fn larger(x: [$elem; 2], y: [$elem; 2]) -> [$elem; 2] {
+            zip(x, y, Real::larger)
+        }
+        #[inline(always)]
+        pub fn smaller(x: [$elem; 2], y: [$elem; 2]) -> [$elem; 2] {
+            zip(x, y, Real::smaller)
+        }
+        #[inline(always)]
+        pub fn neg(x: [$elem; 2]) -> [$elem; 2] {
+            x.map(|a| -a)
+        }
+        #[inline(always)]
+        pub fn sqrt(x: [$elem; 2]) -> [$elem; 2] {
+            x.map(Real::sqrt)
+        }
+        #[inline(always)]
+        pub fn abs(x: [$elem; 2]) -> [$elem; 2] {
+            x.map(Real::abs)
+        }
+    };
+}
+
 /// The lane operations elsewhere: two array lanes, which the compiler vectorises where it can.
 #[cfg(any(test, not(target_arch = "x86_64")))]
 mod portable {
     use crate::lanes::Real;
     pub type Pair = [f64; 2];
 
-    /// `pub fn name(x, y) -> Pair`: `f` lane by lane (`lt`, `le`: 1 in the lanes where x < y,
-    /// x ≤ y, as a mask for `select`).
-    macro_rules! binary {
-        ($($name:ident = $f:expr),*) => {$(
-            #[inline(always)]
-            pub fn $name(x: Pair, y: Pair) -> Pair {
-                let f = $f;
-                [f(x[0], y[0]), f(x[1], y[1])]
-            }
-        )*};
+    pair_lane_ops!(f64);
+
+    /// 1 in the lanes where x < y, as a mask for `select`.
+    #[inline(always)]
+    pub fn lt(x: Pair, y: Pair) -> Pair {
+        zip(x, y, |a, b| f64::from(u8::from(a < b)))
     }
-    binary!(
-        add = |a, b| a + b,
-        sub = |a, b| a - b,
-        mul = |a, b| a * b,
-        div = |a, b| a / b
-    );
-    binary!(larger = f64::larger, smaller = f64::smaller);
-    binary!(
-        lt = |a: f64, b| f64::from(u8::from(a < b)),
-        le = |a: f64, b| f64::from(u8::from(a <= b))
-    );
+    /// 1 in the lanes where x ≤ y.
+    #[inline(always)]
+    pub fn le(x: Pair, y: Pair) -> Pair {
+        zip(x, y, |a, b| f64::from(u8::from(a <= b)))
+    }
 
     #[inline(always)]
     pub fn new(a: f64, b: f64) -> Pair {
@@ -357,18 +396,6 @@ mod portable {
     #[inline(always)]
     pub fn lanes(x: Pair) -> [f64; 2] {
         x
-    }
-    #[inline(always)]
-    pub fn neg(x: Pair) -> Pair {
-        x.map(|a| -a)
-    }
-    #[inline(always)]
-    pub fn sqrt(x: Pair) -> Pair {
-        x.map(f64::sqrt)
-    }
-    #[inline(always)]
-    pub fn abs(x: Pair) -> Pair {
-        x.map(f64::abs)
     }
     /// `then` in the lanes of `mask`, `otherwise` in the others.
     #[inline(always)]
@@ -554,29 +581,19 @@ mod quad {
     use std::arch::x86_64::*;
     pub type Quad = __m256d;
 
-    /// `pub fn name(x, y) -> Quad`: one AVX instruction (as [`super::sse2`]'s, on four lanes).
-    macro_rules! binary {
-        ($($name:ident = $intrinsic:ident),*) => {$(
-            #[inline(always)]
-            pub fn $name(x: Quad, y: Quad) -> Quad {
-                // SAFETY: the build targets AVX
-                unsafe { $intrinsic(x, y) }
-            }
-        )*};
-    }
-    binary!(
-        add = _mm256_add_pd,
-        sub = _mm256_sub_pd,
-        mul = _mm256_mul_pd,
-        div = _mm256_div_pd,
-        larger = _mm256_max_pd,
-        smaller = _mm256_min_pd
-    );
+    x86_lane_ops!(Quad;
+        add = _mm256_add_pd, sub = _mm256_sub_pd, mul = _mm256_mul_pd, div = _mm256_div_pd,
+        larger = _mm256_max_pd, smaller = _mm256_min_pd;
+        sqrt = _mm256_sqrt_pd, set1 = _mm256_set1_pd,
+        xor = _mm256_xor_pd, and = _mm256_and_pd, andnot = _mm256_andnot_pd, or = _mm256_or_pd);
+
+    /// All ones in the lanes where x < y (as SSE2's CMPLTPD).
     #[inline(always)]
     pub fn lt(x: Quad, y: Quad) -> Quad {
         // SAFETY: the build targets AVX
         unsafe { _mm256_cmp_pd::<_CMP_LT_OS>(x, y) }
     }
+    /// All ones in the lanes where x ≤ y (as SSE2's CMPLEPD).
     #[inline(always)]
     pub fn le(x: Quad, y: Quad) -> Quad {
         // SAFETY: the build targets AVX
@@ -604,27 +621,6 @@ mod quad {
         unsafe { _mm256_storeu_pd(out.as_mut_ptr(), x) };
         out
     }
-    #[inline(always)]
-    pub fn neg(x: Quad) -> Quad {
-        // SAFETY: the build targets AVX
-        unsafe { _mm256_xor_pd(x, _mm256_set1_pd(-0.0)) }
-    }
-    #[inline(always)]
-    pub fn sqrt(x: Quad) -> Quad {
-        // SAFETY: the build targets AVX
-        unsafe { _mm256_sqrt_pd(x) }
-    }
-    #[inline(always)]
-    pub fn abs(x: Quad) -> Quad {
-        // SAFETY: the build targets AVX
-        unsafe { _mm256_andnot_pd(_mm256_set1_pd(-0.0), x) }
-    }
-    /// `then` in the lanes of `mask`, `otherwise` in the others.
-    #[inline(always)]
-    pub fn select(mask: Quad, then: Quad, otherwise: Quad) -> Quad {
-        // SAFETY: the build targets AVX
-        unsafe { _mm256_or_pd(_mm256_and_pd(mask, then), _mm256_andnot_pd(mask, otherwise)) }
-    }
     /// The lanes of `mask` that are set.
     #[inline(always)]
     pub fn mask_lanes(mask: Quad) -> [bool; 4] {
@@ -640,25 +636,18 @@ mod quad_pairs {
     use super::{F64x2, Real};
     pub type Quad = [F64x2; 2];
 
-    macro_rules! binary {
-        ($($name:ident = $f:expr),*) => {$(
-            #[inline(always)]
-            pub fn $name(x: Quad, y: Quad) -> Quad {
-                let f = $f;
-                [f(x[0], y[0]), f(x[1], y[1])]
-            }
-        )*};
+    pair_lane_ops!(F64x2);
+
+    /// All ones in the lanes where x < y.
+    #[inline(always)]
+    pub fn lt(x: Quad, y: Quad) -> Quad {
+        zip(x, y, |a, b| F64x2(super::simd::lt(a.0, b.0)))
     }
-    binary!(
-        add = |a, b| a + b,
-        sub = |a, b| a - b,
-        mul = |a, b| a * b,
-        div = |a, b| a / b,
-        larger = F64x2::larger,
-        smaller = F64x2::smaller,
-        lt = |a: F64x2, b: F64x2| F64x2(super::simd::lt(a.0, b.0)),
-        le = |a: F64x2, b: F64x2| F64x2(super::simd::le(a.0, b.0))
-    );
+    /// All ones in the lanes where x ≤ y.
+    #[inline(always)]
+    pub fn le(x: Quad, y: Quad) -> Quad {
+        zip(x, y, |a, b| F64x2(super::simd::le(a.0, b.0)))
+    }
     #[inline(always)]
     pub fn new(x: [f64; 4]) -> Quad {
         [F64x2::new(x[0], x[1]), F64x2::new(x[2], x[3])]
@@ -671,18 +660,6 @@ mod quad_pairs {
     pub fn lanes(x: Quad) -> [f64; 4] {
         let ([a, b], [c, d]) = (x[0].lanes(), x[1].lanes());
         [a, b, c, d]
-    }
-    #[inline(always)]
-    pub fn neg(x: Quad) -> Quad {
-        x.map(|a| -a)
-    }
-    #[inline(always)]
-    pub fn sqrt(x: Quad) -> Quad {
-        x.map(F64x2::sqrt)
-    }
-    #[inline(always)]
-    pub fn abs(x: Quad) -> Quad {
-        x.map(F64x2::abs)
     }
     /// `then` in the lanes of `mask`, `otherwise` in the others.
     #[inline(always)]
