@@ -14,10 +14,13 @@ use crate::vector::Vector;
 /// [`ParticleData::sync_ghosts`] refreshes them at once.
 pub trait CustomSim<V: Vector> {
     /// False if [`CustomSim::before_end`] does nothing: the kick's pass then also makes the end
-    /// stage's half drift, one pass over the particles fewer.
+    /// stage's half drift, one pass over the particles fewer. A hook that overrides
+    /// `before_end` must leave this true (the hook would otherwise run after the drift).
     const BEFORE_END: bool = true;
     /// False if [`CustomSim::after_end`] does nothing: the end stage's last pass then checks
-    /// each particle's state for a blow-up, instead of a pass of its own after the hook.
+    /// each particle's state for a blow-up, instead of a pass of its own after the hook. A hook
+    /// that overrides `after_end` must leave this true (a state it made non-finite would
+    /// otherwise be found only by the next step).
     const AFTER_END: bool = true;
     /// Before the first half drift: the state at the end of the last step (t = t_n), as
     /// after_end left it.
@@ -44,8 +47,8 @@ pub trait CustomSim<V: Vector> {
     fn before_end(&mut self, _data: &mut ParticleData<V>) {}
     /// After the step (t = t_{n+1}): positions, velocities and densities of the owners are
     /// final; the lists are valid for the positions; ghosts hold their owners' state from the end
-    /// stage's refresh, before the density update (with `PARTICLE_SHIFTING` they are refreshed
-    /// after the shift and are in step).
+    /// stage's refresh, before the density update (with `PARTICLE_SHIFTING` or `VAR_H` they are
+    /// refreshed after the shift and the new h, and are in step).
     fn after_end(&mut self, _data: &mut ParticleData<V>) {}
     /// The velocity written to output files for a particle at `r` (applied to outputs only,
     /// never to the state; the original defined but never called it).

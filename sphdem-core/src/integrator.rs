@@ -249,9 +249,11 @@ impl<S: Scheme> Simulation<S> {
     /// after_forces → **kick** → before_end → **end** (½ drift, refresh, continuity, shifting) →
     /// after_end.
     ///
-    /// With hooks that do nothing there ([`CustomSim::BEFORE_END`], [`CustomSim::AFTER_END`])
-    /// the kick's pass also makes the end's half drift, and the end's last pass checks the
-    /// state for a blow-up: the same arithmetic in fewer passes.
+    /// The step ends with the blow-up check of every owner's state ([`ParticleData::check_finite`],
+    /// collective), after after_end. With hooks that do nothing there ([`CustomSim::BEFORE_END`],
+    /// [`CustomSim::AFTER_END`]) the kick's pass also makes the end's half drift, and the end's
+    /// last pass makes the check's test (the named error still comes from `check_finite`): the
+    /// same arithmetic in fewer passes.
     pub fn step<H: CustomSim<S::V>>(&mut self, hooks: &mut H) -> Result<(), SimError> {
         let t0 = Instant::now();
         hooks.before_start(&mut self.data);

@@ -163,8 +163,9 @@ impl F64x2 {
     }
 }
 
-/// The arithmetic of a lane type `$t` (a newtype over a register of module `$m`): +, −, ×, ÷,
-/// × f64, negation, += and −=, each one operation of `$m` on all lanes at once.
+/// The arithmetic of a lane type `$t` (a newtype over the lanes of module `$m`: a register, or
+/// two of them): +, −, ×, ÷, × f64, negation, += and −=, each one operation of `$m` on all
+/// lanes at once.
 macro_rules! lane_arithmetic {
     ($t:ident, $m:ident) => {
         lane_arithmetic!(@binary $t, $m, Add add, Sub sub, Mul mul, Div div);
@@ -323,7 +324,8 @@ mod sse2 {
 }
 
 /// The lane operations of a pair of `$elem`s (two f64 lanes, or two [`F64x2`] making four),
-/// element by element: add, sub, mul, div, `larger`, `smaller`, neg, sqrt and abs.
+/// element by element: add, sub, mul, div, `larger`, `smaller`, neg, sqrt and abs, and the
+/// private `zip(x, y, f)` they are made with (for the module's own comparisons).
 #[cfg(any(test, not(all(target_arch = "x86_64", target_feature = "avx"))))]
 macro_rules! pair_lane_ops {
     ($elem:ty) => {
@@ -349,11 +351,11 @@ macro_rules! pair_lane_ops {
         }
         #[inline(always)]
         pub fn larger(x: [$elem; 2], y: [$elem; 2]) -> [$elem; 2] {
-            zip(x, y, Real::larger)
+            zip(x, y, $crate::lanes::Real::larger)
         }
         #[inline(always)]
         pub fn smaller(x: [$elem; 2], y: [$elem; 2]) -> [$elem; 2] {
-            zip(x, y, Real::smaller)
+            zip(x, y, $crate::lanes::Real::smaller)
         }
         #[inline(always)]
         pub fn neg(x: [$elem; 2]) -> [$elem; 2] {
@@ -361,11 +363,11 @@ macro_rules! pair_lane_ops {
         }
         #[inline(always)]
         pub fn sqrt(x: [$elem; 2]) -> [$elem; 2] {
-            x.map(Real::sqrt)
+            x.map($crate::lanes::Real::sqrt)
         }
         #[inline(always)]
         pub fn abs(x: [$elem; 2]) -> [$elem; 2] {
-            x.map(Real::abs)
+            x.map($crate::lanes::Real::abs)
         }
     };
 }
@@ -373,7 +375,6 @@ macro_rules! pair_lane_ops {
 /// The lane operations elsewhere: two array lanes, which the compiler vectorises where it can.
 #[cfg(any(test, not(target_arch = "x86_64")))]
 mod portable {
-    use crate::lanes::Real;
     pub type Pair = [f64; 2];
 
     pair_lane_ops!(f64);
@@ -633,7 +634,7 @@ mod quad {
 /// The four-lane operations without AVX: two [`F64x2`].
 #[cfg(any(test, not(all(target_arch = "x86_64", target_feature = "avx"))))]
 mod quad_pairs {
-    use super::{F64x2, Real};
+    use super::F64x2;
     pub type Quad = [F64x2; 2];
 
     pair_lane_ops!(F64x2);

@@ -200,3 +200,44 @@ fn a_state_made_non_finite_is_found_in_its_step_by_the_end_pass_as_by_the_check_
     assert!(fused.contains("blew up at step 6,"), "{fused}");
     assert_eq!(Some(fused), unfused);
 }
+
+/// Poiseuille's hooks (a body force before the forces) with the flags left at their defaults.
+struct UnfusedChannel(poiseuille::Hooks);
+impl CustomSim<DVec2> for UnfusedChannel {
+    fn before_middle(&mut self, data: &mut ParticleData<DVec2>) {
+        self.0.before_middle(data);
+    }
+}
+
+#[test]
+fn the_fused_step_is_the_unfused_one_between_no_slip_walls_too() {
+    let case = poiseuille::Case::default();
+    let sim = || {
+        let params = poiseuille::params(&case);
+        let halo = SerialHalo::new(params.boundaries::<DVec2>());
+        let particles = poiseuille::initial_particles(&case);
+        Simulation::<poiseuille::Channel>::new(
+            particles,
+            params,
+            Globals::default(),
+            Box::new(halo),
+        )
+        .unwrap()
+    };
+    let (mut fused, mut unfused) = (sim(), sim());
+    let params = poiseuille::params(&case);
+    let (mut hooks, mut plain) = (
+        poiseuille::Hooks::new(&params),
+        UnfusedChannel(poiseuille::Hooks::new(&params)),
+    );
+    for _ in 0..40 {
+        fused.step(&mut hooks).unwrap();
+        unfused.step(&mut plain).unwrap();
+    }
+    assert!(fused.data.locals().iter().any(|p| p.v.x != 0.0));
+    assert_eq!(
+        fused.globals().time.to_bits(),
+        unfused.globals().time.to_bits()
+    );
+    assert_eq!(fused.data.locals(), unfused.data.locals());
+}

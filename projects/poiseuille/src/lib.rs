@@ -142,6 +142,8 @@ impl Hooks {
 }
 
 impl<V: Vector> CustomSim<V> for Hooks {
+    const BEFORE_END: bool = false;
+    const AFTER_END: bool = false;
     fn before_middle(&mut self, data: &mut ParticleData<V>) {
         let g = self.body_force;
         data.traverse(
