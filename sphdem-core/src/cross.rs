@@ -15,6 +15,7 @@ use crate::lanes::{F64x4, Lanes, PairVector};
 use crate::neighbours::{in_quads, CellGrid, Located, VerletLists, BALANCE};
 use crate::species::Species;
 use crate::vector::Vector;
+use glam::DVec3;
 use rayon::prelude::*;
 
 /// The largest distance between `then[i]` and `now(i)` over i (infinite if one is not finite).
@@ -33,26 +34,44 @@ fn moved_by<V: Vector>(then: &[V], now: impl Fn(usize) -> V + Sync) -> f64 {
         .sqrt()
 }
 
-/// `Located` for a packed entry of a cross sum that has a centre `r` and no reach of its own
-/// (the lists' radius is the sum's).
+/// A packed entry of a cross sum, in rows of four f64 whose first, [x, y, z, w], holds its
+/// centre and one weight of the sum: four entries side by side are then one load and a
+/// transpose per row ([`F64x4::columns`]).
+pub trait Centred: Located<DVec3> {
+    /// [x, y, z, w]: the centre and the sum's first weight.
+    fn at(&self) -> &[f64; 4];
+}
+
+/// `Located` and [`Centred`] for a packed entry of a cross sum whose first row is `at` and that
+/// has no reach of its own (the lists' radius is the sum's).
 #[macro_export]
 macro_rules! located_at_centre {
     ($($t:ty),*) => {$(
         impl $crate::neighbours::Located<glam::DVec3> for $t {
             #[inline(always)]
             fn position(&self) -> glam::DVec3 {
-                self.r
+                glam::DVec3::new(self.at[0], self.at[1], self.at[2])
             }
             #[inline(always)]
             fn smoothing_length(&self) -> f64 {
                 0.0
             }
         }
+        impl $crate::cross::Centred for $t {
+            #[inline(always)]
+            fn at(&self) -> &[f64; 4] {
+                &self.at
+            }
+        }
     )*};
 }
 
-/// The skin of the cross lists, as a fraction of their radius.
-pub const CROSS_SKIN: f64 = 0.05;
+/// The skin of the cross lists, as a fraction of their radius. The sums run through every
+/// candidate, so the skin's shell is work: (1 + s)³ − 1 of the terms, 16 % at 5 %, 3 % at
+/// 1 %. Grains and fluid move slowly against a coupling radius (a settling grain crosses 1 % of
+/// it in some 70 fluid steps), so the more frequent rebuilds of 1 % cost less than they save:
+/// the porous block ran 7 % faster, the Rayleigh–Taylor layer with every grain moving 4 %.
+pub const CROSS_SKIN: f64 = 0.01;
 
 /// The lists of A's local particles into B's particles (owned and ghosts) within one radius.
 #[derive(Clone, Debug, Default)]
@@ -104,16 +123,42 @@ impl<V: Vector> CrossLists<V> {
         b: &ParticleData<V, Q>,
         radius: f64,
     ) -> bool {
+        self.keep_or_build(a, b, radius, true)
+    }
+
+    /// Keep the lists unless either species has been rebuilt since they were built or the
+    /// radius differs (agreed over the ranks), else rebuild them: [`CrossLists::refresh`] for
+    /// a caller whose particles have not moved since the lists last held, which need not
+    /// measure the displacements again. Returns true if rebuilt.
+    pub fn follow_rebuilds<P: Species<V>, Q: Species<V>>(
+        &mut self,
+        a: &ParticleData<V, P>,
+        b: &ParticleData<V, Q>,
+        radius: f64,
+    ) -> bool {
+        self.keep_or_build(a, b, radius, false)
+    }
+
+    /// [`CrossLists::refresh`], measuring the displacements if `moved`, else taking them as
+    /// zero ([`CrossLists::follow_rebuilds`]).
+    fn keep_or_build<P: Species<V>, Q: Species<V>>(
+        &mut self,
+        a: &ParticleData<V, P>,
+        b: &ParticleData<V, Q>,
+        radius: f64,
+        moved: bool,
+    ) -> bool {
         let (locals, bs) = (a.locals(), b.all());
         let same = self.radius == radius
             && self.rebuilds == (a.rebuilds(), b.rebuilds())
             && self.built_a.len() == locals.len()
             && self.built_b.len() == bs.len();
-        let holds = same && {
-            let da = moved_by(&self.built_a, |i| locals[i].position());
-            let db = moved_by(&self.built_b, |i| bs[i].position());
-            da + db < CROSS_SKIN * radius
-        };
+        let holds = same
+            && (!moved || {
+                let da = moved_by(&self.built_a, |i| locals[i].position());
+                let db = moved_by(&self.built_b, |i| bs[i].position());
+                da + db < CROSS_SKIN * radius
+            });
         if a.halo().min_all(if holds { 1.0 } else { 0.0 }) == 1.0 {
             return false;
         }
@@ -144,7 +189,6 @@ impl<V: Vector> CrossLists<V> {
             r,
             list: self.lists.of(i),
             b,
-            radius: self.radius,
         }
     }
 }
@@ -157,18 +201,22 @@ pub struct CrossPairs<'a, Q, V: Vector> {
     r: V,
     list: &'a [u32],
     b: &'a [Q],
-    radius: f64,
 }
 
-impl<'a, Q: Located<V>, V: Vector> CrossPairs<'a, Q, V> {
-    /// `f([b₀, b₁, b₂, b₃], r_ab, r²)` for the candidates four at a time (four lanes), in list
-    /// order; a last group of one to three is completed by `pad` at r_ab = (radius, 0, 0),
-    /// which must add nothing (a weightless entry). Sums kept on two lanes (`F64x2 += F64x4`)
-    /// are then those of the candidates two at a time, an odd count completed by `pad`, bit
-    /// for bit (as [`crate::neighbours::Neighbours::candidate_quads`]).
+impl<'a, Q: Centred> CrossPairs<'a, Q, DVec3> {
+    /// `f([b₀, b₁, b₂, b₃], w, r_ab, r²)` for the candidates four at a time (four lanes), in list
+    /// order, with w the weights of their first rows ([`Centred::at`]); a last group of one to
+    /// three is completed by `pad`, which must add nothing wherever it lies (a weightless
+    /// entry). Sums kept on two lanes (`F64x2 += F64x4`) are then those of the candidates two
+    /// at a time, an odd count completed by `pad`, bit for bit (as
+    /// [`crate::neighbours::Neighbours::candidate_quads`]).
     #[inline(always)]
-    pub fn for_quads(self, pad: &'a Q, mut f: impl FnMut([&'a Q; 4], Lanes<V, F64x4>, F64x4)) {
-        let pad_dr = V::from_slice(&[self.radius, 0.0, 0.0]);
+    pub fn for_quads(
+        self,
+        pad: &'a Q,
+        mut f: impl FnMut([&'a Q; 4], F64x4, Lanes<DVec3, F64x4>, F64x4),
+    ) {
+        let centre = Lanes::<DVec3, F64x4>::splat(self.r);
         in_quads(self.list, |j, count| {
             let b = [0, 1, 2, 3].map(|k| {
                 if k < count {
@@ -177,14 +225,9 @@ impl<'a, Q: Located<V>, V: Vector> CrossPairs<'a, Q, V> {
                     pad
                 }
             });
-            let dr = Lanes::gather([0, 1, 2, 3].map(|k| {
-                if k < count {
-                    self.r - b[k].position()
-                } else {
-                    pad_dr
-                }
-            }));
-            f(b, dr, dr.dot(dr));
+            let [x, y, z, w] = F64x4::columns(b.map(|b| b.at()));
+            let dr = centre - Lanes::from_components([x, y, z]);
+            f(b, w, dr, dr.dot(dr));
         });
     }
 }

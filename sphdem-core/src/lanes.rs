@@ -485,6 +485,13 @@ impl F64x4 {
     pub fn lanes_below(self, y: Self) -> [bool; 4] {
         quad::mask_lanes(quad::lt(self.0, y.0))
     }
+    /// The columns of four rows of four: column d holds element d of each row, row k in lane
+    /// k (four loads and eight shuffles with AVX, where gathering element by element takes
+    /// sixteen loads and twelve inserts).
+    #[inline(always)]
+    pub fn columns(rows: [&[f64; 4]; 4]) -> [F64x4; 4] {
+        quad::columns(rows).map(F64x4)
+    }
 }
 
 /// A sum over four lanes kept on two: lanes 0 and 1 of the terms are added first, then lanes 2
@@ -606,6 +613,22 @@ mod quad {
         unsafe { _mm256_set_pd(x[3], x[2], x[1], x[0]) }
     }
     #[inline(always)]
+    pub fn columns(rows: [&[f64; 4]; 4]) -> [Quad; 4] {
+        // SAFETY: the build targets AVX; each row holds four f64
+        unsafe {
+            let [r0, r1, r2, r3] = rows.map(|r| _mm256_loadu_pd(r.as_ptr()));
+            // [r0₀ r1₀ r0₂ r1₂], [r0₁ r1₁ r0₃ r1₃], and the same of rows 2 and 3
+            let (t0, t1) = (_mm256_unpacklo_pd(r0, r1), _mm256_unpackhi_pd(r0, r1));
+            let (t2, t3) = (_mm256_unpacklo_pd(r2, r3), _mm256_unpackhi_pd(r2, r3));
+            [
+                _mm256_permute2f128_pd::<0x20>(t0, t2),
+                _mm256_permute2f128_pd::<0x20>(t1, t3),
+                _mm256_permute2f128_pd::<0x31>(t0, t2),
+                _mm256_permute2f128_pd::<0x31>(t1, t3),
+            ]
+        }
+    }
+    #[inline(always)]
     pub fn halves(x: Quad) -> [super::F64x2; 2] {
         // SAFETY: the build targets AVX
         unsafe {
@@ -652,6 +675,10 @@ mod quad_pairs {
     #[inline(always)]
     pub fn new(x: [f64; 4]) -> Quad {
         [F64x2::new(x[0], x[1]), F64x2::new(x[2], x[3])]
+    }
+    #[inline(always)]
+    pub fn columns(rows: [&[f64; 4]; 4]) -> [Quad; 4] {
+        [0, 1, 2, 3].map(|d| new([0, 1, 2, 3].map(|k| rows[k][d])))
     }
     #[inline(always)]
     pub fn halves(x: Quad) -> [F64x2; 2] {
@@ -996,6 +1023,16 @@ mod tests {
         assert_eq!(pairs.map(|h| h.lanes()), [[a, b], [c, d]]);
         assert_eq!(Wide::sum(four), (a + b) + (c + d));
         assert_eq!((four.largest(), four.smallest()), (a, c));
+    }
+
+    #[test]
+    fn columns_transpose_four_rows_with_and_without_avx() {
+        let rows: [[f64; 4]; 4] =
+            std::array::from_fn(|k| std::array::from_fn(|d| (10 * k + d) as f64 - 0.5));
+        let want: [[f64; 4]; 4] = std::array::from_fn(|d| std::array::from_fn(|k| rows[k][d]));
+        let refs = [0, 1, 2, 3].map(|k| &rows[k]);
+        assert_eq!(F64x4::columns(refs).map(|c| c.lanes()), want);
+        assert_eq!(quad_pairs::columns(refs).map(quad_pairs::lanes), want);
     }
 
     #[test]

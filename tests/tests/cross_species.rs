@@ -10,6 +10,7 @@ use sphdem_core::dem::particle::DemParticle;
 use sphdem_core::dem::placement::{add_random_dem_particles, Grains};
 use sphdem_core::kernel::{Normalised, Wendland};
 use sphdem_core::lanes::PairVector;
+use sphdem_core::neighbours::Located;
 use sphdem_core::prelude::*;
 use sphdem_tests::lattice;
 
@@ -119,27 +120,31 @@ fn cross_candidates_come_four_at_a_time_in_list_order_the_last_group_padded() {
         let mut seen = Vec::new();
         lists
             .candidates(i, p.r, &packed)
-            .for_quads(&pad, |q, dr, r2| {
+            .for_quads(&pad, |q, w, dr, r2| {
                 let c = [0, 1, 2].map(|d| dr.component(d).lanes());
-                let r2 = r2.lanes();
-                seen.extend((0..4).map(|k| (q[k], DVec3::new(c[0][k], c[1][k], c[2][k]), r2[k])));
+                let (w, r2) = (w.lanes(), r2.lanes());
+                seen.extend(
+                    (0..4).map(|k| (q[k], w[k], DVec3::new(c[0][k], c[1][k], c[2][k]), r2[k])),
+                );
             });
         let list = lists.of(i);
         assert_eq!(seen.len(), list.len().next_multiple_of(4));
-        for (&(q, dr, r2), &j) in seen.iter().zip(list) {
+        for (&(q, w, dr, r2), &j) in seen.iter().zip(list) {
             let expected = &packed[j as usize];
             assert!(std::ptr::eq(q, expected), "particle {i}: candidate order");
-            let want = p.r - expected.r;
+            // the first row's weight (the grain's volume) and r_ab as the scalar arithmetic
+            // gives them, bit for bit
+            let want = p.r - expected.position();
+            assert_eq!(w, expected.at[3], "particle {i}");
             assert_eq!((dr, r2), (want, want.dot(want)), "particle {i}");
         }
         tails[list.len() % 4] += 1;
-        let radius = lists.radius();
-        for &(q, dr, r2) in &seen[list.len()..] {
+        for &(q, w, dr, _) in &seen[list.len()..] {
             assert!(
                 std::ptr::eq(q, &pad),
                 "particle {i}: the last group is padded"
             );
-            assert_eq!((dr, r2), (DVec3::new(radius, 0.0, 0.0), radius * radius));
+            assert_eq!((w, dr), (0.0, p.r), "the pad is weightless, at the origin");
         }
     }
     assert!(

@@ -12,12 +12,12 @@
 //! gives the coupling Shepard sum S_c,j = Σ_b (m_b/ρ_b) W(r_jb, h_c) with the coupling kernel,
 //! which shares the grain's reaction among the fluid ([`super::reaction`]).
 
-use crate::cross::CrossLists;
+use crate::cross::{Centred, CrossLists};
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
 use crate::kernel::{KernelValue, Normalised};
 use crate::lanes::{F64x2, F64x4, Lanes, Real, Wide};
-use crate::neighbours::Located;
+use crate::neighbours::{equal_smoothing_lengths, Located};
 use crate::particle::Particle;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -40,34 +40,37 @@ pub struct FluidAtGrain {
     pub coupling_shepard: f64,
 }
 
-/// What the interpolation reads of a fluid particle (96 bytes, so the sums over the grains
-/// stream through a compact array rather than the particles).
+/// What the interpolation reads of a fluid particle, in rows of four (128 bytes: a compact
+/// array the sums over the grains stream through, four samples side by side then four loads
+/// and a transpose per row, [`F64x4::columns`]).
 #[derive(Copy, Clone, Debug, Default)]
 pub struct FluidSample {
-    /// Position.
-    pub r: DVec3,
-    /// Smoothing length.
-    pub h: f64,
+    /// [x, y, z, m/ρ]: the position and the volume.
+    pub at: [f64; 4],
+    /// [u_x, u_y, u_z, ε]: the velocity and the porosity.
+    pub flow: [f64; 4],
+    /// [m(a_p + a_v), h]: the particle's share of the stress divergence, and its smoothing
+    /// length.
+    pub stress: [f64; 4],
     /// The factors of the fluid's kernel at h.
     pub kernel: KernelValue,
-    /// Volume m/ρ.
-    pub volume: f64,
-    /// Velocity.
-    pub v: DVec3,
-    /// Porosity.
-    pub porosity: f64,
-    /// m (a_p + a_v): the particle's share of the stress divergence.
-    pub stress: DVec3,
+}
+
+impl Centred for FluidSample {
+    #[inline(always)]
+    fn at(&self) -> &[f64; 4] {
+        &self.at
+    }
 }
 
 impl Located<DVec3> for FluidSample {
     #[inline(always)]
     fn position(&self) -> DVec3 {
-        self.r
+        DVec3::new(self.at[0], self.at[1], self.at[2])
     }
     #[inline(always)]
     fn smoothing_length(&self) -> f64 {
-        self.h
+        self.stress[3]
     }
 }
 
@@ -78,14 +81,14 @@ pub fn fluid_samples<K: Normalised<DVec3>>(
     out: &mut Vec<FluidSample>,
 ) {
     out.clear();
-    out.par_extend(fluid.all().par_iter().map(|p| FluidSample {
-        r: p.r,
-        h: p.h,
-        kernel: KernelValue::new::<K, DVec3>(p.h),
-        volume: p.mass / p.dens,
-        v: p.v,
-        porosity: p.porosity,
-        stress: (p.fp + p.fv) * p.mass,
+    out.par_extend(fluid.all().par_iter().map(|p| {
+        let stress = (p.fp + p.fv) * p.mass;
+        FluidSample {
+            at: [p.r.x, p.r.y, p.r.z, p.mass / p.dens],
+            flow: [p.v.x, p.v.y, p.v.z, p.porosity],
+            stress: [stress.x, stress.y, stress.z, p.h],
+            kernel: KernelValue::new::<K, DVec3>(p.h),
+        }
     }));
 }
 
@@ -94,12 +97,34 @@ pub fn fluid_samples<K: Normalised<DVec3>>(
 /// the fluid particles (`samples`, owned and ghosts, in step with their owners, made with the
 /// fluid's kernel `K`) in `lists` (built from `grains` into the fluid with radius at least
 /// `K::SUPPORT`·h_max and the coupling radius), and the coupling Shepard sum with the coupling
-/// kernel `C` of length `h_c`.
+/// kernel `C` of length `h_c`. When every fluid particle has one smoothing length (always
+/// under `LIQ_DEM`, which refuses `VAR_H`), its kernel factors are read once, not per
+/// neighbour: the same values, bit for bit.
 pub fn fluid_at_grains<K: Normalised<DVec3>, C: Normalised<DVec3>>(
     grains: &ParticleData<DVec3, DemParticle>,
     samples: &[FluidSample],
     lists: &CrossLists<DVec3>,
     h_c: f64,
+    out: &mut Vec<Option<FluidAtGrain>>,
+) {
+    let common = equal_smoothing_lengths(samples)
+        .then(|| samples.iter().find(|s| s.position().is_finite()))
+        .flatten();
+    match common {
+        Some(s) => interpolate::<K, C, true>(grains, samples, lists, h_c, s.kernel, out),
+        None => {
+            interpolate::<K, C, false>(grains, samples, lists, h_c, KernelValue::default(), out)
+        }
+    }
+}
+
+/// [`fluid_at_grains`], with `EQUAL_H` every sample's kernel factors those of `fluid_kernel`.
+fn interpolate<K: Normalised<DVec3>, C: Normalised<DVec3>, const EQUAL_H: bool>(
+    grains: &ParticleData<DVec3, DemParticle>,
+    samples: &[FluidSample],
+    lists: &CrossLists<DVec3>,
+    h_c: f64,
+    fluid_kernel: KernelValue,
     out: &mut Vec<Option<FluidAtGrain>>,
 ) {
     let coupling = KernelValue::new::<C, DVec3>(h_c);
@@ -108,16 +133,22 @@ pub fn fluid_at_grains<K: Normalised<DVec3>, C: Normalised<DVec3>>(
         let zero = F64x2::splat(0.0);
         let (mut s, mut eps, mut sc) = (zero, zero, zero);
         let (mut u, mut stress) = (Lanes::<DVec3>::default(), Lanes::<DVec3>::default());
-        near.for_quads(&pad, |b, _, r2| {
+        near.for_quads(&pad, |b, volume, _, r2| {
+            // (the pad's volume and stress are zero: it adds nothing)
+            let [u_x, u_y, u_z, porosity] = F64x4::columns(b.map(|b| &b.flow));
+            let [s_x, s_y, s_z, _] = F64x4::columns(b.map(|b| &b.stress));
             let r = r2.sqrt();
-            let w = F64x4::from_fn(|k| b[k].kernel.w_scale)
-                * K::k(r * F64x4::from_fn(|k| b[k].kernel.inv_h));
-            let volume = F64x4::from_fn(|k| b[k].volume);
+            let w = if EQUAL_H {
+                fluid_kernel.w::<K, _>(r)
+            } else {
+                F64x4::from_fn(|k| b[k].kernel.w_scale)
+                    * K::k(r * F64x4::from_fn(|k| b[k].kernel.inv_h))
+            };
             let vw = volume * w;
             s += vw;
-            u += Lanes::gather(b.map(|b| b.v)) * vw;
-            eps += F64x4::from_fn(|k| b[k].porosity) * vw;
-            stress += Lanes::gather(b.map(|b| b.stress)) * w;
+            u += Lanes::from_components([u_x, u_y, u_z]) * vw;
+            eps += porosity * vw;
+            stress += Lanes::from_components([s_x, s_y, s_z]) * w;
             sc += volume * coupling.w::<C, _>(r);
         });
         let s = s.sum();

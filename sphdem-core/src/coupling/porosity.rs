@@ -12,7 +12,7 @@ use crate::cross::CrossLists;
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
 use crate::kernel::{KernelValue, Normalised};
-use crate::lanes::{F64x2, F64x4, Real, Wide};
+use crate::lanes::{F64x2, Real};
 use crate::particle::Particle;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -24,10 +24,8 @@ pub const POROSITY_FLOOR: f64 = 0.37;
 /// streams through a compact array rather than the grains).
 #[derive(Copy, Clone, Debug, Default)]
 pub struct Solid {
-    /// The centre.
-    pub r: DVec3,
-    /// The volume (4/3)π R³.
-    pub volume: f64,
+    /// [x, y, z, V_j]: the centre and the volume (4/3)π R³.
+    pub at: [f64; 4],
 }
 
 crate::located_at_centre!(Solid);
@@ -36,8 +34,12 @@ crate::located_at_centre!(Solid);
 pub fn solids(grains: &ParticleData<DVec3, DemParticle>, out: &mut Vec<Solid>) {
     out.clear();
     out.par_extend(grains.all().par_iter().map(|g| Solid {
-        r: g.r,
-        volume: 4.0 / 3.0 * std::f64::consts::PI * g.radius.powi(3),
+        at: [
+            g.r.x,
+            g.r.y,
+            g.r.z,
+            4.0 / 3.0 * std::f64::consts::PI * g.radius.powi(3),
+        ],
     }));
 }
 
@@ -58,8 +60,8 @@ pub fn porosity<K: Normalised<DVec3>>(
     let pad = Solid::default();
     fluid.gather_cross(solids, lists, out, |_, _, near| {
         let mut solid = F64x2::splat(0.0);
-        near.for_quads(&pad, |b, _, r2| {
-            solid += F64x4::from_fn(|k| b[k].volume) * kernel.w::<K, _>(r2.sqrt());
+        near.for_quads(&pad, |_, volume, _, r2| {
+            solid += volume * kernel.w::<K, _>(r2.sqrt());
         });
         1.0 - solid.sum()
     });

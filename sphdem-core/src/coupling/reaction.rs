@@ -15,19 +15,19 @@ use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
 use crate::halo::Carried;
 use crate::kernel::{KernelValue, Normalised};
-use crate::lanes::{Lanes, Real};
+use crate::lanes::{F64x4, Lanes, Real};
 use crate::particle::Particle;
 use glam::DVec3;
 use rayon::prelude::*;
 
 /// What the reaction reads of a grain: its centre and f_j/S_j (zero for a grain that sees no
-/// fluid), 48 bytes.
+/// fluid), 64 bytes.
 #[derive(Copy, Clone, Debug, Default)]
 pub struct Reacting {
-    /// The centre.
-    pub r: DVec3,
-    /// The coupling force over the coupling Shepard sum, f_j/S_j.
-    pub share: DVec3,
+    /// [x, y, z, 0]: the centre.
+    pub at: [f64; 4],
+    /// [f_j/S_j, 0]: the coupling force over the coupling Shepard sum.
+    pub share: [f64; 4],
 }
 
 crate::located_at_centre!(Reacting);
@@ -47,13 +47,16 @@ pub fn reacting(
             .all()
             .par_iter()
             .zip(coupling.par_iter())
-            .map(|(g, c)| Reacting {
-                r: g.r,
-                share: if c.scalar > 0.0 {
+            .map(|(g, c)| {
+                let share = if c.scalar > 0.0 {
                     c.vector / c.scalar
                 } else {
                     DVec3::ZERO
-                },
+                };
+                Reacting {
+                    at: [g.r.x, g.r.y, g.r.z, 0.0],
+                    share: [share.x, share.y, share.z, 0.0],
+                }
             }),
     );
 }
@@ -72,8 +75,9 @@ pub fn reaction<K: Normalised<DVec3>>(
     let pad = Reacting::default();
     fluid.gather_cross(grains, lists, out, |_, a, near| {
         let mut sum = Lanes::<DVec3>::default();
-        near.for_quads(&pad, |b, _, r2| {
-            sum += Lanes::gather(b.map(|b| b.share)) * kernel.w::<K, _>(r2.sqrt());
+        near.for_quads(&pad, |b, _, _, r2| {
+            let [x, y, z, _] = F64x4::columns(b.map(|b| &b.share));
+            sum += Lanes::from_components([x, y, z]) * kernel.w::<K, _>(r2.sqrt());
         });
         -sum.sum() / a.dens
     });

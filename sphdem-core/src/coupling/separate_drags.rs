@@ -16,7 +16,7 @@ use crate::cross::CrossLists;
 use crate::data::ParticleData;
 use crate::dem::particle::DemParticle;
 use crate::kernel::{KernelValue, Normalised};
-use crate::lanes::{F64x2, F64x4, Lanes, Real, Wide};
+use crate::lanes::{F64x2, F64x4, Lanes, Real};
 use crate::particle::Particle;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -24,14 +24,10 @@ use rayon::prelude::*;
 /// What the separate drag reads of a grain: centre, volume V_j, velocity and diameter (64 bytes).
 #[derive(Copy, Clone, Debug, Default)]
 pub struct Moving {
-    /// The centre.
-    pub r: DVec3,
-    /// The volume (4/3)π R³.
-    pub volume: f64,
-    /// The velocity.
-    pub v: DVec3,
-    /// The diameter 2R.
-    pub d: f64,
+    /// [x, y, z, V_j]: the centre and the volume (4/3)π R³.
+    pub at: [f64; 4],
+    /// [v_x, v_y, v_z, d]: the velocity and the diameter 2R.
+    pub motion: [f64; 4],
 }
 
 crate::located_at_centre!(Moving);
@@ -40,10 +36,13 @@ crate::located_at_centre!(Moving);
 pub fn moving(grains: &ParticleData<DVec3, DemParticle>, out: &mut Vec<Moving>) {
     out.clear();
     out.par_extend(grains.all().par_iter().map(|g| Moving {
-        r: g.r,
-        volume: 4.0 / 3.0 * std::f64::consts::PI * g.radius.powi(3),
-        v: g.v,
-        d: 2.0 * g.radius,
+        at: [
+            g.r.x,
+            g.r.y,
+            g.r.z,
+            4.0 / 3.0 * std::f64::consts::PI * g.radius.powi(3),
+        ],
+        motion: [g.v.x, g.v.y, g.v.z, 2.0 * g.radius],
     }));
 }
 
@@ -66,11 +65,12 @@ pub fn separate_drags<K: Normalised<DVec3>, D: DragLaw>(
     fluid.gather_cross(solids, lists, out, |_, p, near| {
         let (mut weight, mut dw) = (F64x2::splat(0.0), F64x2::splat(0.0));
         let mut vw = Lanes::<DVec3>::default();
-        near.for_quads(&pad, |b, _, r2| {
-            let w = F64x4::from_fn(|k| b[k].volume) * kernel.w::<K, _>(r2.sqrt());
+        near.for_quads(&pad, |b, volume, _, r2| {
+            let w = volume * kernel.w::<K, _>(r2.sqrt());
+            let [v_x, v_y, v_z, d] = F64x4::columns(b.map(|b| &b.motion));
             weight += w;
-            dw += F64x4::from_fn(|k| b[k].d) * w;
-            vw += Lanes::gather(b.map(|b| b.v)) * w;
+            dw += d * w;
+            vw += Lanes::from_components([v_x, v_y, v_z]) * w;
         });
         let weight = weight.sum();
         if weight <= 0.0 {

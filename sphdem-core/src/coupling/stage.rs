@@ -232,8 +232,10 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
         let h_c = self.coupling_length();
         fluid.sync_ghosts();
         let grains = &mut self.dem.data;
-        // the forces stage's rebuild may have re-sorted the fluid since the porosity
-        self.to_grains.refresh(fluid, grains, self.constants.radius);
+        // nothing has moved since the porosity's lists were checked, but the forces stage's
+        // rebuild may have re-sorted the fluid
+        self.to_grains
+            .follow_rebuilds(fluid, grains, self.constants.radius);
         let hmax = fluid
             .all()
             .iter()
