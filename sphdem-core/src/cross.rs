@@ -67,8 +67,8 @@ macro_rules! located_at_centre {
 }
 
 /// The skin of the cross lists, as a fraction of their radius. The sums run through every
-/// candidate, so the skin's shell is work: (1 + s)³ − 1 of the terms, 16 % at 5 %, 3 % at
-/// 1 %. Grains and fluid move slowly against a coupling radius (a settling grain crosses 1 % of
+/// candidate, so the skin's shell is work: 1 − 1/(1 + s)³ of the candidates, 13.6 % at 5 %,
+/// 3.0 % at 1 %. Grains and fluid move slowly against a coupling radius (a settling grain crosses 1 % of
 /// it in some 70 fluid steps), so the more frequent rebuilds of 1 % cost less than they save:
 /// the porous block ran 7 % faster, the Rayleigh–Taylor layer with every grain moving 4 %.
 pub const CROSS_SKIN: f64 = 0.01;
@@ -96,14 +96,24 @@ impl<V: Vector> CrossLists<V> {
         radius: f64,
     ) {
         let reach = radius * (1.0 + CROSS_SKIN);
-        let (lower, upper) = a.halo().sub_domain();
+        // the grid holds every local's reach, and a's locals may have drifted out of the
+        // sub-domain since their species' last rebuild: a candidate clamped into an edge cell
+        // would take another place in the list than on a rank where its own cell is inside
+        let locals = a.locals();
+        let (mut lower, mut upper) = a.halo().sub_domain();
+        for p in locals {
+            let r = p.position();
+            for d in 0..V::NDIM {
+                lower.set(d, lower.get(d).min(r.get(d)));
+                upper.set(d, upper.get(d).max(r.get(d)));
+            }
+        }
         let pad = V::from_slice(&[reach; 3]);
         self.grid.reshape(lower - pad, upper + pad, reach);
         let bs = b.all();
         self.grid
             .fill(bs.len(), |i| (bs[i].position(), bs[i].smoothing_length()));
         self.grid.sort_within_cells(|i| canonical(&bs[i as usize]));
-        let locals = a.locals();
         self.lists
             .build_cross(&self.grid, locals.len(), |i| locals[i].position(), reach);
         self.radius = radius;

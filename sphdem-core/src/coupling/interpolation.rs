@@ -40,7 +40,7 @@ pub struct FluidAtGrain {
     pub coupling_shepard: f64,
 }
 
-/// What the interpolation reads of a fluid particle, in rows of four (128 bytes: a compact
+/// What the interpolation reads of a fluid particle, in rows of four (112 bytes: a compact
 /// array the sums over the grains stream through, four samples side by side then four loads
 /// and a transpose per row, [`F64x4::columns`]).
 #[derive(Copy, Clone, Debug, Default)]
@@ -97,9 +97,9 @@ pub fn fluid_samples<K: Normalised<DVec3>>(
 /// the fluid particles (`samples`, owned and ghosts, in step with their owners, made with the
 /// fluid's kernel `K`) in `lists` (built from `grains` into the fluid with radius at least
 /// `K::SUPPORT`·h_max and the coupling radius), and the coupling Shepard sum with the coupling
-/// kernel `C` of length `h_c`. When every fluid particle has one smoothing length (always
-/// under `LIQ_DEM`, which refuses `VAR_H`), its kernel factors are read once, not per
-/// neighbour: the same values, bit for bit.
+/// kernel `C` of length `h_c`. When every fluid particle has the same smoothing length (as a
+/// setup with one h gives under `LIQ_DEM`, which refuses `VAR_H`), its kernel factors are read
+/// once, not per neighbour: the same values, bit for bit.
 pub fn fluid_at_grains<K: Normalised<DVec3>, C: Normalised<DVec3>>(
     grains: &ParticleData<DVec3, DemParticle>,
     samples: &[FluidSample],
@@ -219,6 +219,18 @@ mod tests {
         let (mut out, mut samples) = (Vec::new(), Vec::new());
         fluid_samples::<Wendland>(&fluid, &mut samples);
         fluid_at_grains::<Wendland, Wendland>(&grains, &samples, &lists, 1.3 * dx, &mut out);
+        // one h: the kernel factors read once give the bits of those read per neighbour
+        let mut per_neighbour = Vec::new();
+        let unequal = KernelValue::default();
+        interpolate::<Wendland, Wendland, false>(
+            &grains,
+            &samples,
+            &lists,
+            1.3 * dx,
+            unequal,
+            &mut per_neighbour,
+        );
+        assert_eq!(out, per_neighbour);
         let inside = out[0].expect("the grain inside the fluid is coupled");
         assert!((inside.velocity - u).length() < 1e-14, "{inside:?}");
         assert!((inside.porosity - 0.8).abs() < 1e-14);

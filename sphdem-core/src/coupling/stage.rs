@@ -119,10 +119,13 @@ impl<C: CouplingScheme, H> Coupling<C, H> {
         }
         // a fluid particle near a face sums the grains within the coupling radius, a grain the
         // fluid within the coupling radius and the fluid's kernel support (and the cross
-        // lists' skin)
+        // lists' skin); an owner of either species drifts up to half its Verlet skin out of
+        // its sub-domain before a rebuild migrates it, so the other's ghosts reach that much
+        // deeper too
         let reach = constants.radius * (1.0 + crate::cross::CROSS_SKIN);
-        dem.data.set_ghost_margin(reach);
+        dem.data.set_ghost_margin(reach + 0.5 * fluid.skin());
         dem.data.rebuild()?;
+        let reach = reach + 0.5 * dem.data.skin();
         let walls = fluid.locals().iter().filter(|p| is_wall(p));
         let (mut count, moving) = walls.fold(([0.0], false), |(n, moving), p| {
             ([n[0] + 1.0], moving || p.vhat != DVec3::ZERO)
