@@ -1,4 +1,5 @@
-//! Global diagnostics written to the Globals file: energy, momentum, extremes, density statistics.
+//! Global diagnostics written to the Globals file: energy, momentum, extremes, density statistics;
+//! and the least-squares straight line the measurements fit ([`straight_line`]).
 
 use crate::data::ParticleData;
 use crate::particle::Kind;
@@ -130,4 +131,41 @@ pub fn compare_by_tag<V: Vector>(
         return Err(format!("{} particles against {}", a.len(), b.len()));
     }
     Ok(dev)
+}
+
+/// The least-squares straight line y = a + b x through `points` (x, y): returns (a, b), with
+/// b = (n Σxy − Σx Σy)/(n Σx² − (Σx)²) and a = (Σy − b Σx)/n (NaN for fewer than two distinct x).
+pub fn straight_line(points: impl IntoIterator<Item = (f64, f64)>) -> (f64, f64) {
+    let (mut n, mut sx, mut sy, mut sxx, mut sxy) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for (x, y) in points {
+        (n, sx, sy, sxx, sxy) = (n + 1.0, sx + x, sy + y, sxx + x * x, sxy + x * y);
+    }
+    let slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    ((sy - slope * sx) / n, slope)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::straight_line;
+
+    #[test]
+    fn straight_line_recovers_a_line_and_fits_the_middle_of_a_symmetric_scatter() {
+        let (a, b) = straight_line([0.1, 0.2, 0.5].map(|x| (x, 3.0 - 2.0 * x)));
+        assert!(
+            (a - 3.0).abs() < 1e-14 && (b + 2.0).abs() < 1e-14,
+            "{a} {b}"
+        );
+        // points ±1 about y = x at each x: the line through their middles
+        let scatter = [
+            (0.0, 1.0),
+            (0.0, -1.0),
+            (1.0, 2.0),
+            (1.0, 0.0),
+            (2.0, 3.0),
+            (2.0, 1.0),
+        ];
+        let (a, b) = straight_line(scatter);
+        assert!(a.abs() < 1e-14 && (b - 1.0).abs() < 1e-14, "{a} {b}");
+        assert!(straight_line([(1.0, 2.0)]).1.is_nan());
+    }
 }

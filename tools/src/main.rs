@@ -155,11 +155,13 @@ enum Command {
         maxtime: Option<f64>,
     },
     /// One error over a list of cases: table, CSV and PNG (sediment: --nx or --fluids;
-    /// porous_block: --porosities, --periodic)
+    /// porous_block: --porosities, --periodic, and with two or more --nx the error over 1/NX and
+    /// extrapolated to h → 0)
     Sweep {
         /// The case
         case: CaseName,
-        /// Resolutions (sediment: fluid particles across the column)
+        /// Resolutions (sediment: fluid particles across the column; porous_block: one, or two
+        /// or more for the extrapolation to h → 0)
         #[arg(long, value_delimiter = ',')]
         nx: Vec<usize>,
         /// Fluids (sediment, at NX = 10)
@@ -1015,6 +1017,9 @@ fn main() {
                 sweep::sediment_fluids(fluids, nx.first().copied().unwrap_or(10), dir)
             }
             CaseName::Sediment if !nx.is_empty() => sweep::sediment_resolution(nx, dir),
+            CaseName::PorousBlock if !porosities.is_empty() && nx.len() > 1 => {
+                sweep::porous_block_resolution(porosities, *periodic, nx, dir)
+            }
             CaseName::PorousBlock if !porosities.is_empty() => {
                 let default = porous_block::Case::default().nx;
                 sweep::porous_block(

@@ -7,6 +7,7 @@ use crate::sedimentation::{run, Model};
 use sediment::custom_constants::{DEM_DENS, DEM_RADIUS, GRAVITY};
 use sediment::{FluidName, Settling};
 use sphdem_core::coupling::terminal::di_felice_settling_velocity;
+use sphdem_core::diagnostics::straight_line;
 use sphdem_mpi::driver::DriverError;
 use std::path::Path;
 
@@ -133,6 +134,43 @@ pub fn sediment_fluids(fluids: &[FluidName], nx: usize, dir: &Path) -> Result<()
     )
 }
 
+/// The block of `porosity` (the column, or `periodic`) at NX = `nx`, run in `dir`: its speed
+/// against the table at the lattice's ε (`error`), and against the reference at the ε the fluid
+/// sees inside it (`other`), with `x` the lattice's ε.
+fn block_row(porosity: f64, periodic: bool, nx: usize, dir: &Path) -> Result<Row, DriverError> {
+    let case = porous_block::Case {
+        porosity,
+        periodic,
+        nx,
+        ..Default::default()
+    };
+    let eps = case.lattice().2;
+    let s = porous_block::sink(
+        &case,
+        &dir.join(format!(
+            "porous_block_{}_e{porosity}_nx{nx}",
+            if periodic { "periodic" } else { "column" }
+        )),
+    )?;
+    let nominal = porous_block::reference_velocity(&case, eps);
+    let seen = porous_block::reference_velocity(&case, s.seen);
+    Ok(Row {
+        x: eps,
+        error: 100.0 * (s.terminal / nominal - 1.0),
+        other: 100.0 * (s.terminal / seen - 1.0),
+        seconds: s.report.step_seconds,
+    })
+}
+
+/// The block's name in the sweep's files and titles (`periodic`: the homogeneous block).
+fn block_names(periodic: bool) -> (&'static str, &'static str) {
+    if periodic {
+        ("the homogeneous block's slip", "porous_block_periodic")
+    } else {
+        ("the block's speed in the column", "porous_block_column")
+    }
+}
+
 /// `sweep porous_block --porosities …`: the block (the column, or `periodic`) at each porosity
 /// at NX = `nx`; its speed against the table at the lattice's ε, and against the reference at
 /// the ε the fluid sees inside it.
@@ -143,49 +181,67 @@ pub fn porous_block(
     dir: &Path,
 ) -> Result<(), DriverError> {
     crate::make_dir(dir)?;
-    let mut rows = Vec::new();
-    for &porosity in porosities {
-        let case = porous_block::Case {
-            porosity,
-            periodic,
-            nx,
-            ..Default::default()
-        };
-        let eps = case.lattice().2;
-        let s = porous_block::sink(
-            &case,
-            &dir.join(format!(
-                "porous_block_{}_e{porosity}_nx{nx}",
-                if periodic { "periodic" } else { "column" }
-            )),
-        )?;
-        let nominal = porous_block::reference_velocity(&case, eps);
-        let seen = porous_block::reference_velocity(&case, s.seen);
-        rows.push(Row {
-            x: eps,
-            error: 100.0 * (s.terminal / nominal - 1.0),
-            other: 100.0 * (s.terminal / seen - 1.0),
-            seconds: s.report.step_seconds,
-        });
-    }
-    let (what, name) = if periodic {
-        (
-            "the homogeneous block's slip",
-            "sweep_porous_block_periodic",
-        )
-    } else {
-        (
-            "the block's speed in the column",
-            "sweep_porous_block_column",
-        )
-    };
+    let rows = porosities
+        .iter()
+        .map(|&porosity| block_row(porosity, periodic, nx, dir))
+        .collect::<Result<Vec<_>, _>>()?;
+    let (what, name) = block_names(periodic);
     println!("porous block, water, NX = {nx}: {what} against the table");
     report(
         dir,
-        name,
+        &format!("sweep_{name}"),
         &format!("Porous block, NX = {nx}: {what} against Di Felice, ε^(1+χ)"),
         ["porosity", "against the table", "at the ε seen"],
         false,
         &rows,
     )
+}
+
+/// `sweep porous_block --porosities … --nx N1,N2,…` (two or more): at each porosity the block at
+/// each resolution, against 1/NX (h ∝ 1/NX), and the error extrapolated to h → 0 by the
+/// least-squares line e = e₀ + c/NX through them (first order: the faces' error, the grains
+/// within a coupling radius of a face, is proportional to h over the block's thickness).
+pub fn porous_block_resolution(
+    porosities: &[f64],
+    periodic: bool,
+    nxs: &[usize],
+    dir: &Path,
+) -> Result<(), DriverError> {
+    crate::make_dir(dir)?;
+    let (what, name) = block_names(periodic);
+    for &porosity in porosities {
+        let mut rows = Vec::new();
+        for &nx in nxs {
+            let row = block_row(porosity, periodic, nx, dir)?;
+            rows.push(Row {
+                x: 1.0 / nx as f64,
+                ..row
+            });
+        }
+        let eps = porous_block::Case {
+            porosity,
+            periodic,
+            ..Default::default()
+        }
+        .lattice()
+        .2;
+        println!("porous block, water, ε = {eps:.4}: {what} against the table, over 1/NX");
+        report(
+            dir,
+            &format!("sweep_{name}_e{porosity}_resolution"),
+            &format!("Porous block, ε = {eps:.4}: {what} against Di Felice, ε^(1+χ), over 1/NX"),
+            ["1/NX", "against the table", "at the ε seen"],
+            false,
+            &rows,
+        )?;
+        let (e0, c) = straight_line(rows.iter().map(|r| (r.x, r.error)));
+        let worst = rows
+            .iter()
+            .map(|r| (r.error - (e0 + c * r.x)).abs())
+            .fold(0.0, f64::max);
+        println!(
+            "   extrapolated to h -> 0: {e0:+.2} % against the table (line e0 + c/NX, c = {c:.1} %; largest residual {worst:.2} %)"
+        );
+    }
+    Ok(())
 }

@@ -30,6 +30,7 @@ use sphdem_core::dem::params::DemParams;
 use sphdem_core::dem::particle::DemParticle;
 use sphdem_core::dem::placement::{add_grid_dem_particles_spaced, fitted_lattice, Grains};
 use sphdem_core::dem::scheme::DemScheme;
+use sphdem_core::diagnostics::straight_line;
 use sphdem_core::params::Params;
 use sphdem_core::prelude::Particle;
 use sphdem_core::sph::eos::prb_for_sound_speed;
@@ -335,17 +336,13 @@ pub fn sample_at(out: &str, k: u64, t: f64) -> Result<Sample, DriverError> {
         .ok_or_else(|| DriverError::Usage(format!("{}: no points", path.display())))?
         .values
         .to_f64();
-    let n = mass.len() as f64;
     let (mut flux, mut volume) = (0.0, 0.0);
-    let (mut sx, mut sp, mut sxx, mut sxp) = (0.0, 0.0, 0.0, 0.0);
     for (a, ((m, rho), e)) in mass.iter().zip(&dens).zip(&eps).enumerate() {
         let vol = m / rho;
         flux += vol * e * v[3 * a];
         volume += vol;
-        let (x, p) = (r[3 * a], press[a]);
-        (sx, sp, sxx, sxp) = (sx + x, sp + p, sxx + x * x, sxp + x * p);
     }
-    let slope = (n * sxp - sx * sp) / (n * sxx - sx * sx);
+    let (_, slope) = straight_line((0..mass.len()).map(|a| (r[3 * a], press[a])));
     Ok(Sample {
         t,
         u: flux / volume,
