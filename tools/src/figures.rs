@@ -348,7 +348,8 @@ pub fn measured_against(
 
 /// Two errors (%) against a swept parameter, with the zero line (`rows`: x, first error,
 /// second error; `axes`: the x and y labels; `names`: the two errors' legends): the sweeps of the
-/// coupled projects.
+/// coupled projects. `line` (legend, a, b): the straight line a + b x fitted to the first error,
+/// drawn dashed from x = 0 (the extrapolation).
 pub fn errors_against(
     path: &Path,
     title: &str,
@@ -356,11 +357,13 @@ pub fn errors_against(
     names: [&str; 2],
     log_x: bool,
     rows: &[(f64, f64, f64)],
+    line: Option<(&str, f64, f64)>,
 ) -> Result<(), DriverError> {
     let (lo, hi) = rows.iter().fold((f64::MAX, f64::MIN), |(lo, hi), r| {
         (lo.min(r.0), hi.max(r.0))
     });
-    let curves = vec![
+    let lo = if line.is_some() { lo.min(0.0) } else { lo };
+    let mut curves = vec![
         Curve::new(
             "",
             vec![(lo, 0.0), (hi, 0.0)],
@@ -380,6 +383,14 @@ pub fn errors_against(
             Mark::LineDots,
         ),
     ];
+    if let Some((label, a, b)) = line {
+        curves.push(Curve::new(
+            label,
+            vec![(0.0, a), (hi, a + b * hi)],
+            PALETTE[0],
+            Mark::Dashed,
+        ));
+    }
     let chart = LineChart::fitted(axes[0], axes[1], (log_x, false), curves);
     single(path, title, &chart)
 }

@@ -31,7 +31,8 @@ impl Row {
     }
 }
 
-/// Write the rows as a CSV and draw the error (and the second measure) against x.
+/// Write the rows as a CSV and draw the error (and the second measure) against x, with `line`
+/// (legend, a, b) the straight line a + b x fitted to the error.
 fn report(
     dir: &Path,
     name: &str,
@@ -39,6 +40,7 @@ fn report(
     columns: [&str; 3],
     log_x: bool,
     rows: &[Row],
+    line: Option<(&str, f64, f64)>,
 ) -> Result<(), DriverError> {
     let csv_path = dir.join(format!("{name}.csv"));
     let err = |e: csv::Error| DriverError::Usage(format!("{}: {e}", csv_path.display()));
@@ -70,6 +72,7 @@ fn report(
             .iter()
             .map(|r| (r.x, r.error, r.other))
             .collect::<Vec<_>>(),
+        line,
     )?;
     println!(
         "   table: {}\n   plot: {}",
@@ -102,6 +105,7 @@ pub fn sediment_resolution(nxs: &[usize], dir: &Path) -> Result<(), DriverError>
         ["dx/d", "terminal velocity", "largest transient"],
         false,
         &rows,
+        None,
     )
 }
 
@@ -131,6 +135,7 @@ pub fn sediment_fluids(fluids: &[FluidName], nx: usize, dir: &Path) -> Result<()
         ["Re_p", "terminal velocity", "largest transient"],
         true,
         &rows,
+        None,
     )
 }
 
@@ -194,6 +199,7 @@ pub fn porous_block(
         ["porosity", "against the table", "at the ε seen"],
         false,
         &rows,
+        None,
     )
 }
 
@@ -225,7 +231,13 @@ pub fn porous_block_resolution(
         }
         .lattice()
         .2;
+        let (e0, c) = straight_line(rows.iter().map(|r| (r.x, r.error)));
+        let worst = rows
+            .iter()
+            .map(|r| (r.error - (e0 + c * r.x)).abs())
+            .fold(0.0, f64::max);
         println!("porous block, water, ε = {eps:.4}: {what} against the table, over 1/NX");
+        let fit = format!("e0 + c/NX: e0 = {e0:+.2} %");
         report(
             dir,
             &format!("sweep_{name}_e{porosity}_resolution"),
@@ -233,12 +245,8 @@ pub fn porous_block_resolution(
             ["1/NX", "against the table", "at the ε seen"],
             false,
             &rows,
+            Some((&fit, e0, c)),
         )?;
-        let (e0, c) = straight_line(rows.iter().map(|r| (r.x, r.error)));
-        let worst = rows
-            .iter()
-            .map(|r| (r.error - (e0 + c * r.x)).abs())
-            .fold(0.0, f64::max);
         println!(
             "   extrapolated to h -> 0: {e0:+.2} % against the table (line e0 + c/NX, c = {c:.1} %; largest residual {worst:.2} %)"
         );

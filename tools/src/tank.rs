@@ -122,6 +122,7 @@ pub fn validate_still_tank(nx: usize, dir: &Path, bound: f64) -> Result<bool, Dr
         ["p/(ρg·depth) − 1 (%)", "max |v| (1e-3 √(gH))"],
         false,
         &rows,
+        None,
     )?;
     println!("  plot: {}", png.display());
     let ok = worst_p <= bound && worst_v < 1e-3;
