@@ -152,10 +152,7 @@ fn block_row(porosity: f64, periodic: bool, nx: usize, dir: &Path) -> Result<Row
     let eps = case.lattice().2;
     let s = porous_block::sink(
         &case,
-        &dir.join(format!(
-            "porous_block_{}_e{porosity}_nx{nx}",
-            if periodic { "periodic" } else { "column" }
-        )),
+        &dir.join(format!("{}_e{porosity}_nx{nx}", block_names(periodic).1)),
     )?;
     let nominal = porous_block::reference_velocity(&case, eps);
     let seen = porous_block::reference_velocity(&case, s.seen);
