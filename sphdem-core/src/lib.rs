@@ -20,6 +20,7 @@ pub mod fields;
 pub mod globals;
 pub mod halo;
 pub mod hooks;
+pub mod huge_pages;
 pub mod integrator;
 pub mod kernel;
 pub mod lanes;
