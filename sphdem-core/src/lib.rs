@@ -27,6 +27,7 @@ pub mod lanes;
 pub mod neighbours;
 pub mod params;
 pub mod particle;
+pub mod prefetch;
 pub mod random;
 pub mod scheme;
 pub mod species;

@@ -679,6 +679,12 @@ impl<V: Vector> NearLists<V> {
             )
     }
 
+    /// Prefetch what [`NearLists::holds_point`] reads of point `i` ([`crate::prefetch`]).
+    #[inline(always)]
+    pub fn prefetch_point(&self, i: usize) {
+        crate::prefetch::prefetch(&self.built_from, i);
+    }
+
     /// Whether point `i`, now at `now`, keeps the lists holding ([`still_near`] for one point;
     /// false for a point they were not built over).
     #[inline(always)]

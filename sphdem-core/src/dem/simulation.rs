@@ -33,6 +33,7 @@ use crate::halo::Halo;
 use crate::neighbours::{NearLists, Sweep, VerletLists, BALANCE, PIECE};
 use crate::params::Params;
 use crate::particle::Kind;
+use crate::prefetch::prefetch;
 use crate::species::Species;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -96,6 +97,10 @@ impl History {
 /// beyond contact are a few percent of a diameter out, where a thick skin would keep them in
 /// every contact sum. The lists hold while no grain moves more than 0.01 R.
 const NEAR_SKIN: f64 = 0.01;
+
+/// How many grains ahead the drift's pass prefetches its arrays (twice as far for the small
+/// entries of the reference positions): about a microsecond's work, the latency of a miss.
+const AHEAD: usize = 6;
 
 /// The slots of a history in use for a grain touching `contacts` bodies (only with friction).
 #[inline(always)]
@@ -956,6 +961,11 @@ impl<S: DemScheme> DemSimulation<S> {
                 let count = motion.len();
                 let (bodies, owned) = (&bodies[..count], &mut owned[..count]);
                 for k in 0..count {
+                    prefetch(motion, k + AHEAD);
+                    prefetch(bodies, k + AHEAD);
+                    prefetch(owned, k + AHEAD);
+                    prefetch(built, first + k + 2 * AHEAD);
+                    near.prefetch_point(first + k + 2 * AHEAD);
                     let (i, m, b, p) = (first + k, &mut motion[k], &bodies[k], &mut owned[k]);
                     if !S::FIXED_DEM && b.iam == Kind::Dem {
                         m.v += kick_acceleration::<S>(m.f, fluid, i) * half;
