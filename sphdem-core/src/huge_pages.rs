@@ -46,34 +46,38 @@ fn advise(p: *mut u8, size: usize) {
     let _ = (p, size);
 }
 
+/// A block for `layout` from the system allocator's `system_alloc` (`alloc` or `alloc_zeroed`),
+/// aligned to a huge page and advised for huge pages if it is at least one.
+///
+/// # Safety
+/// The contract of [`GlobalAlloc::alloc`] (a layout of non-zero size).
+#[inline]
+unsafe fn allocate(layout: Layout, system_alloc: unsafe fn(&System, Layout) -> *mut u8) -> *mut u8 {
+    let Some(system) = system_layout(layout) else {
+        return std::ptr::null_mut();
+    };
+    // SAFETY: the caller's contract (a non-zero size), which `system` keeps
+    let p = unsafe { system_alloc(&System, system) };
+    if !p.is_null() && system.size() >= HUGE_PAGE {
+        advise(p, system.size());
+    }
+    p
+}
+
 // SAFETY: every block comes from the system allocator, and is returned to it with the layout
 // it was allocated with ([`system_layout`] of the caller's layout, a function of it alone; a
 // layout it has none for is never allocated).
 unsafe impl GlobalAlloc for HugePages {
     #[inline]
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let Some(system) = system_layout(layout) else {
-            return std::ptr::null_mut();
-        };
-        // SAFETY: the caller's contract (a non-zero size), which `system` keeps
-        let p = unsafe { System.alloc(system) };
-        if !p.is_null() && system.size() >= HUGE_PAGE {
-            advise(p, system.size());
-        }
-        p
+        // SAFETY: the caller's contract
+        unsafe { allocate(layout, <System as GlobalAlloc>::alloc) }
     }
 
     #[inline]
     unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        let Some(system) = system_layout(layout) else {
-            return std::ptr::null_mut();
-        };
-        // SAFETY: as in `alloc`
-        let p = unsafe { System.alloc_zeroed(system) };
-        if !p.is_null() && system.size() >= HUGE_PAGE {
-            advise(p, system.size());
-        }
-        p
+        // SAFETY: the caller's contract
+        unsafe { allocate(layout, <System as GlobalAlloc>::alloc_zeroed) }
     }
 
     #[inline]
