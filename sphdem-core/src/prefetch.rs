@@ -1,8 +1,8 @@
 //! Software prefetch for the streaming passes of a step.
 //!
 //! A pass such as the DEM drift reads five arrays at once, each element a few cache lines, and
-//! does little work per element: the hardware prefetcher, which follows each stream only within
-//! a 4 KiB page, leaves a miss at every page of every stream. Asking for the element a few ahead
+//! does little work per element: the hardware prefetcher, which does not follow a stream across
+//! a 4 KiB page boundary, leaves a miss at every page of every stream. Asking for the element a few ahead
 //! (`_mm_prefetch` on x86-64, a hint that never faults; nothing elsewhere) overlaps those misses
 //! with the work (dem_settling on a Zen 1 EPYC, see the README).
 

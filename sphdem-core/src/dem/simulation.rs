@@ -99,7 +99,8 @@ impl History {
 const NEAR_SKIN: f64 = 0.01;
 
 /// How many grains ahead the drift's pass prefetches its arrays (twice as far for the small
-/// entries of the reference positions): about a microsecond's work, the latency of a miss.
+/// entries of the reference positions): about 150 ns of its work, a little more than a miss to
+/// memory takes (12 ahead was measured slower, see the README).
 const AHEAD: usize = 6;
 
 /// The slots of a history in use for a grain touching `contacts` bodies (only with friction).
