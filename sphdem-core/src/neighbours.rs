@@ -11,6 +11,7 @@
 //! the candidates within a much thinner skin ([`NEAR_SKIN`] for the SPH sums), which the sums
 //! run through while [`still_near`] says they hold. The grid knows nothing of SPH.
 
+use crate::halo::Images;
 use crate::lanes::{F64x4, Lanes, PairVector, Real, Wide};
 use crate::vector::Vector;
 use rayon::prelude::*;
@@ -487,12 +488,19 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     /// Append to `list` the candidates within (1 + `skin`)·support·max(h_a, h_b), in candidate
     /// order, testing four at a time (four lanes), without a branch. With `EQUAL_H` every
     /// candidate that can pass has h_b = h_a (see [`equal_smoothing_lengths`]), so h_b is not
-    /// read.
+    /// read. Returns, with `GAPS`, min (|r_ab|/max(h_a, h_b))² over the candidates left out
+    /// (infinite if none is; [`NearLists::widened`]), else infinity.
     #[inline(always)]
-    fn list_near<const EQUAL_H: bool>(self, skin: f64, list: &mut Vec<u32>) {
+    fn list_near<const EQUAL_H: bool, const GAPS: bool>(
+        self,
+        skin: f64,
+        list: &mut Vec<u32>,
+    ) -> f64 {
         let (ra, ha) = (Lanes::<V, F64x4>::splat(self.r), F64x4::splat(self.h));
         let near2 = F64x4::splat(self.support2 * (1.0 + skin) * (1.0 + skin));
         let candidates = self.candidates.as_slice();
+        let far = F64x4::splat(f64::INFINITY);
+        let mut nearest_out = far;
         append_kept(list, candidates.len(), |slots, kept| {
             in_quads(candidates, |j, count| {
                 let b = j.map(|j| self.candidate(*j));
@@ -502,13 +510,27 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
                 } else {
                     F64x4::from_fn(|k| b[k].smoothing_length()).larger(ha)
                 };
-                let close = dr.dot(dr).lanes_below(near2 * h * h);
+                let (r2, limit) = (dr.dot(dr), near2 * h * h);
+                let close = r2.lanes_below(limit);
                 for k in 0..4 {
                     slots[*kept] = *j[k];
                     *kept += usize::from(close[k] && k < count);
                 }
+                if GAPS {
+                    // (lanes beyond `count` repeat the last candidate, which is one of them)
+                    // (a point at infinity, never a neighbour, has r² infinite or NaN: far)
+                    let q2 = if EQUAL_H { r2 } else { r2 / (h * h) };
+                    let out = r2.select_below(limit, far, q2);
+                    nearest_out = nearest_out.smaller(out.select_below(far, out, far));
+                }
             })
         });
+        let nearest = nearest_out.smallest();
+        if EQUAL_H {
+            nearest / (self.h * self.h)
+        } else {
+            nearest
+        }
     }
 
     /// Whether any candidate is left (a particle with none skips its whole pair loop, the
@@ -564,11 +586,13 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     }
 }
 
-/// A position and a smoothing length.
+/// A point the near lists were built from: its position, smoothing length and budget, the
+/// distance it may move before they may miss a neighbour.
 #[derive(Copy, Clone, Debug, Default)]
 struct Point<V> {
     r: V,
     h: f64,
+    budget: f64,
 }
 
 impl<V: Vector> Located<V> for Point<V> {
@@ -588,6 +612,10 @@ impl<V: Vector> Located<V> for Point<V> {
 /// candidates per neighbour instead of the Verlet lists' 1.5, so the pair sums run through them
 /// unfiltered ([`Neighbours::candidate_quads`]) while they [`hold`](NearLists::hold), and they
 /// are rebuilt, from the Verlet lists, when they do not.
+///
+/// Each point has a budget, the distance it may move while the lists hold: half the skin,
+/// skin·support·h/2 ([`still_near`]), or with [`NearLists::widened`] half its gap to the
+/// nearest candidate the lists leave out.
 #[derive(Clone, Debug)]
 pub struct NearLists<V: Vector> {
     lists: VerletLists,
@@ -596,6 +624,8 @@ pub struct NearLists<V: Vector> {
     verlet_build: u64,
     /// The skin, a fraction of the support radius.
     skin: f64,
+    /// Whether each point's budget is its own gap ([`NearLists::widened`]).
+    widened: bool,
 }
 
 impl<V: Vector> Default for NearLists<V> {
@@ -614,6 +644,25 @@ impl<V: Vector> NearLists<V> {
             built_from: Vec::new(),
             verlet_build: 0,
             skin,
+            widened: false,
+        }
+    }
+
+    /// These lists, with each listed point's budget widened to half its gap to the nearest
+    /// candidate they leave out: g_a/2 with g_a = h_a·(min_b |r_ab|/max(h_a, h_b) − support)
+    /// over the candidates b left out (infinite if none is), which is at least the skin's
+    /// budget (to rounding), every left-out b being beyond (1 + skin)·support·max(h_a, h_b). The lists
+    /// still hold every neighbour: a pair left out came closer by at most δ_a + δ_b <
+    /// g_a/2 + g_b/2 ≤ |r_ab| − support·max(h_a, h_b) (b's gap counts a among its own
+    /// candidates, the Verlet lists being symmetric). Points without lists of their own (ghosts)
+    /// keep the skin's budget, unless [`NearLists::share_budgets`] gives them their owners'.
+    /// For points that stay at about the same distance from their neighbours while they move
+    /// (grains falling together, a lattice), which then keep their lists for longer. The lists
+    /// are the same; only the test of whether they hold changes.
+    pub fn widened(self) -> Self {
+        NearLists {
+            widened: true,
+            ..self
         }
     }
 
@@ -627,29 +676,53 @@ impl<V: Vector> NearLists<V> {
         support: f64,
     ) {
         let equal_h = equal_smoothing_lengths(points);
-        self.lists.fill(verlet.points, &mut vec![(); n], |i, list| {
+        let mut nearest_out = vec![f64::INFINITY; n];
+        self.lists.fill(verlet.points, &mut nearest_out, |i, list| {
             let a = &points[i];
             let (r, h) = (a.position(), a.smoothing_length());
             let neighbours = Neighbours::new(verlet, i, points, r, h, support);
-            if equal_h {
-                neighbours.list_near::<true>(self.skin, list);
-            } else {
-                neighbours.list_near::<false>(self.skin, list);
+            match (equal_h, self.widened) {
+                (true, false) => neighbours.list_near::<true, false>(self.skin, list),
+                (false, false) => neighbours.list_near::<false, false>(self.skin, list),
+                (true, true) => neighbours.list_near::<true, true>(self.skin, list),
+                (false, true) => neighbours.list_near::<false, true>(self.skin, list),
             }
         });
         self.verlet_build = verlet.builds;
+        let half_skin = 0.5 * self.skin * support;
         self.built_from.clear();
-        self.built_from.extend(points.iter().map(|p| Point {
-            r: p.position(),
-            h: p.smoothing_length(),
-        }));
+        self.built_from
+            .extend(points.iter().enumerate().map(|(i, p)| {
+                let h = p.smoothing_length();
+                let budget = match nearest_out.get(i) {
+                    Some(&q2) if self.widened => 0.5 * h * (q2.sqrt() - support),
+                    _ => half_skin * h,
+                };
+                Point {
+                    r: p.position(),
+                    h,
+                    budget,
+                }
+            }));
     }
 
-    /// Whether the lists still hold every neighbour of `points` ([`still_near`] from the points
-    /// they were built from) and come from this build of `verlet`. Lists built before a rebuild
-    /// of the Verlet lists are not reused even where they would hold, so that the lists, and
-    /// every sum over them, depend only on the positions at the last rebuild and since: a run
-    /// restarted from a file continues bit for bit.
+    /// Give each ghost that is an image of an owned point (`images`, made on this rank) its
+    /// owner's budget ([`NearLists::widened`]): the owner's gap counts the owned points' images
+    /// about it, at the distances the ghost has from them.
+    pub fn share_budgets(&mut self, images: &Images<V>) {
+        let owners = images.owners();
+        if self.widened && self.built_from.len() == owners + images.len() {
+            for (ghost, owner) in images.pairs() {
+                self.built_from[owners + ghost].budget = self.built_from[owner].budget;
+            }
+        }
+    }
+
+    /// Whether the lists still hold every neighbour of `points` (no point moved beyond its
+    /// budget, [`still_near`]) and come from this build of `verlet`. Lists built before a
+    /// rebuild of the Verlet lists are not reused even where they would hold, so that the
+    /// lists, and every sum over them, depend only on the positions at the last rebuild and
+    /// since: a run restarted from a file continues bit for bit.
     pub fn hold<P: Located<V> + Sync>(
         &self,
         verlet: &VerletLists,
@@ -669,14 +742,10 @@ impl<V: Vector> NearLists<V> {
         from: usize,
         support: f64,
     ) -> bool {
+        let held = |(then, now): (&Point<V>, &P)| point_still_near(then, then.budget, now, support);
         self.verlet_build == verlet.builds
             && self.built_from.len() == points.len()
-            && still_near(
-                &self.built_from[from..],
-                &points[from..],
-                support,
-                self.skin,
-            )
+            && all_in_pieces(&self.built_from[from..], &points[from..], held)
     }
 
     /// Prefetch what [`NearLists::holds_point`] reads of point `i` ([`crate::prefetch`]).
@@ -685,14 +754,13 @@ impl<V: Vector> NearLists<V> {
         crate::prefetch::prefetch(&self.built_from, i);
     }
 
-    /// Whether point `i`, now at `now`, keeps the lists holding ([`still_near`] for one point;
-    /// false for a point they were not built over).
+    /// Whether point `i`, now at `now`, keeps the lists holding (it has not moved beyond its
+    /// budget; false for a point they were not built over).
     #[inline(always)]
     pub fn holds_point<P: Located<V>>(&self, i: usize, now: &P, support: f64) -> bool {
-        let half_skin = 0.5 * self.skin * support;
         self.built_from
             .get(i)
-            .is_some_and(|then| point_still_near(then, now, support, half_skin))
+            .is_some_and(|then| point_still_near(then, then.budget, now, support))
     }
 
     /// The lists.
@@ -714,25 +782,32 @@ where
     V: Vector,
 {
     let half_skin = 0.5 * skin * support;
-    let held = |(a, b): (&P, &Q)| point_still_near(a, b, support, half_skin);
-    // in pieces, each tested in a plain loop: rayon's `all` over single points checks a shared
-    // stop flag at every point, which cost more than the test itself
-    then.len() == now.len()
-        && then
-            .par_chunks(PIECE)
-            .zip(now.par_chunks(PIECE))
-            .all(|(a, b)| a.iter().zip(b).all(held))
+    let held = |(a, b): (&P, &Q)| point_still_near(a, half_skin * a.smoothing_length(), b, support);
+    then.len() == now.len() && all_in_pieces(then, now, held)
+}
+
+/// Whether `held` is true of every pair of `a` and `b` (of one length), in pieces, each tested
+/// in a plain loop: rayon's `all` over single items checks a shared stop flag at every item,
+/// which cost more than the near test itself.
+fn all_in_pieces<A: Sync, B: Sync>(
+    a: &[A],
+    b: &[B],
+    held: impl Fn((&A, &B)) -> bool + Sync,
+) -> bool {
+    a.par_chunks(PIECE)
+        .zip(b.par_chunks(PIECE))
+        .all(|(a, b)| a.iter().zip(b).all(&held))
 }
 
 /// Whether one point, at `then` when near lists were built and at `now`, keeps them holding: it
-/// moved by δ with δ + `support`·max(0, h_now − h_then) < `half_skin`·h_then, where
-/// `half_skin` = skin·support/2 ([`still_near`]). A point at infinity in both counts as unmoved.
+/// moved by δ with δ + `support`·max(0, h_now − h_then) < `budget` ([`still_near`],
+/// [`NearLists::widened`]). A point at infinity in both counts as unmoved.
 #[inline(always)]
 fn point_still_near<P: Located<V>, Q: Located<V>, V: Vector>(
     then: &P,
+    budget: f64,
     now: &Q,
     support: f64,
-    half_skin: f64,
 ) -> bool {
     let (h, moved2) = (
         then.smoothing_length(),
@@ -740,9 +815,9 @@ fn point_still_near<P: Located<V>, Q: Located<V>, V: Vector>(
     );
     let grown = now.smoothing_length() - h;
     let budget = if grown > 0.0 {
-        half_skin * h - support * grown
+        budget - support * grown
     } else {
-        half_skin * h
+        budget
     };
     // (a point at infinity has a NaN displacement, so only such a point is tested for it)
     (budget > 0.0 && moved2 < budget * budget)

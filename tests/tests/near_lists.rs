@@ -242,6 +242,81 @@ fn near_lists_hold_until_a_point_moves_half_the_skin() {
 }
 
 #[test]
+fn widened_near_lists_hold_every_neighbour_while_they_say_they_hold_and_longer() {
+    // scattered points moved by random steps up to `by` skins' budgets: whenever the widened
+    // lists say they hold, every neighbour at the new positions is listed, and they hold for
+    // moves the skin's budget alone refuses
+    let (skin, support) = (0.01, 2.0);
+    for spread in [0.0, 0.5] {
+        let (then, lists) = scattered(0.07, spread);
+        let mut near = NearLists::with_skin(skin).widened();
+        near.build(&lists, &then, then.len(), support);
+        let plain = 0.5 * skin * support;
+        let mut rnd = uniform(7);
+        let (mut held_beyond_skin, mut refused) = (0, 0);
+        for trial in 0..400 {
+            let by = 0.05 * (trial % 80) as f64;
+            let now: Vec<EndState<DVec2>> = then
+                .iter()
+                .map(|p| {
+                    let step = DVec2::new(rnd() - 0.5, rnd() - 0.5) * 2.0 * by * plain * p.h;
+                    EndState {
+                        r: p.r + step,
+                        ..*p
+                    }
+                })
+                .collect();
+            if !near.hold(&lists, &now, support) {
+                refused += 1;
+                continue;
+            }
+            for (i, a) in now.iter().enumerate() {
+                for &j in lists.of(i) {
+                    let b = &now[j as usize];
+                    if (a.r - b.r).length() < support * a.h.max(b.h) {
+                        assert!(
+                            near.lists().of(i).contains(&j),
+                            "spread {spread}, trial {trial}: {j} is a neighbour of {i}, unlisted"
+                        );
+                    }
+                }
+            }
+            held_beyond_skin += usize::from(!still_near(&then, &now, support, skin));
+        }
+        assert!(held_beyond_skin > 10, "spread {spread}: {held_beyond_skin}");
+        assert!(refused > 20, "spread {spread}: {refused} refused");
+    }
+    // a lattice of spacing 1.1 support·h moved as one by twice the gap's skin budget: the
+    // widened lists hold (each point's budget is half of its gap, 0.05 support·h), the skin's
+    // alone does not
+    let h = 0.02;
+    let then: Vec<EndState<DVec2>> = (0..400)
+        .map(|k| EndState {
+            r: DVec2::new((k % 20) as f64, (k / 20) as f64) * 1.1 * support * h,
+            h,
+            mass: 1.0,
+            ..Default::default()
+        })
+        .collect();
+    let mut lists = VerletLists::default();
+    verlet(&mut lists, &then, 2.4 * h * 1.1);
+    let mut near = NearLists::with_skin(skin).widened();
+    near.build(&lists, &then, then.len(), support);
+    let shifted = |by: f64| -> Vec<EndState<DVec2>> {
+        let step = DVec2::new(0.6, 0.8) * by * support * h;
+        then.iter()
+            .map(|p| EndState {
+                r: p.r + step,
+                ..*p
+            })
+            .collect()
+    };
+    assert!(near.hold(&lists, &shifted(0.049), support));
+    assert!(!still_near(&then, &shifted(0.049), support, skin));
+    assert!(!near.hold(&lists, &shifted(0.051), support));
+}
+
+#[test]
 fn near_lists_are_not_reused_across_a_verlet_rebuild() {
     let (states, mut lists) = scattered(0.04, 0.5);
     let mut near = NearLists::default();

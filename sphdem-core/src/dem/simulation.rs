@@ -95,7 +95,9 @@ impl History {
 /// coming half step already, see [`DemSimulation::new`]): thin, because grains in a bed or on
 /// a lattice sit at about a diameter from their neighbours, so that a grain's next neighbours
 /// beyond contact are a few percent of a diameter out, where a thick skin would keep them in
-/// every contact sum. The lists hold while no grain moves more than 0.01 R.
+/// every contact sum. The lists are [`NearLists::widened`]: they hold while no grain moves
+/// more than half its gap to the nearest grain they leave out (at least 0.01 R), so a bed
+/// falling as one keeps them for as long as its grains keep their distances.
 const NEAR_SKIN: f64 = 0.01;
 
 /// How many grains ahead the drift's pass prefetches its arrays (twice as far for the small
@@ -451,7 +453,7 @@ impl<S: DemScheme> DemSimulation<S> {
             walls,
             particle_walls: None,
             work: Working {
-                near: NearLists::with_skin(NEAR_SKIN),
+                near: NearLists::with_skin(NEAR_SKIN).widened(),
                 ..Default::default()
             },
             _scheme: PhantomData,
@@ -901,6 +903,9 @@ impl<S: DemScheme> DemSimulation<S> {
         let lists = self.data.lists();
         if !w.near.hold_from(lists, &w.predicted, tested, support) {
             w.near.build(lists, &w.predicted, n, support);
+            if let Some(images) = self.data.halo().images().filter(|im| im.owners() == n) {
+                w.near.share_budgets(images);
+            }
         }
     }
 

@@ -79,6 +79,14 @@ impl<V: Vector> Images<V> {
         self.images.is_empty()
     }
 
+    /// Every ghost with its owner: (ghost index counted from the first ghost, owner index), by
+    /// owner.
+    pub fn pairs(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+        self.images
+            .iter()
+            .map(|m| (m.ghost as usize, m.owner as usize))
+    }
+
     /// A writer of the ghost entries `ghosts` (one per ghost, in ghost order) for a pass over
     /// the owners.
     pub fn writer<'a, G>(&'a self, ghosts: &'a mut [G]) -> ImageWriter<'a, V, G> {
