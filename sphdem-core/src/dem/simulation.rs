@@ -126,6 +126,10 @@ struct Working {
     /// The motion and fixed properties of each owned grain.
     motion: Vec<DemMotion>,
     bodies: Vec<Body>,
+    /// Whether each owned grain is one that moves (`Kind::Dem`; with `FIXED_DEM` none moves
+    /// regardless): the one thing the drift's pass needs of the bodies, a byte where a body
+    /// takes 48.
+    moves: Vec<bool>,
     /// What the contacts read of every grain, owned and ghosts: the state at the last contact
     /// evaluation with the velocities predicted to the full step, v + (Δt/2) a and
     /// ω + (Δt/2) α (see the module documentation). A ghost's is its owner's mapped through
@@ -168,12 +172,12 @@ struct Working {
     near_tested: usize,
 }
 
-/// The velocities of a grain of motion `m` and kind `iam` predicted to the full step,
-/// v + (Δt/2) a and ω + (Δt/2) α at a half step `half` = Δt/2 (those of a grain that does not
-/// move, `FIXED_DEM` or a boundary grain, as they are).
+/// The velocities of a grain of motion `m` predicted to the full step, v + (Δt/2) a and
+/// ω + (Δt/2) α at a half step `half` = Δt/2, if it `moves` (is a `Kind::Dem` grain); those of
+/// a grain that does not move (`FIXED_DEM`, or a boundary grain) as they are.
 #[inline(always)]
-fn predicted_velocities<S: DemScheme>(m: &DemMotion, iam: Kind, half: f64) -> (DVec3, DVec3) {
-    if S::FIXED_DEM || iam != Kind::Dem {
+fn predicted_velocities<S: DemScheme>(m: &DemMotion, moves: bool, half: f64) -> (DVec3, DVec3) {
+    if S::FIXED_DEM || !moves {
         (m.v, m.omega)
     } else {
         (m.v + m.f * half, m.omega + m.torque * half)
@@ -184,7 +188,7 @@ fn predicted_velocities<S: DemScheme>(m: &DemMotion, iam: Kind, half: f64) -> (D
 /// (`half` = Δt/2).
 #[inline(always)]
 fn predicted<S: DemScheme>(m: &DemMotion, b: &Body, half: f64) -> ContactState {
-    let (v, omega) = predicted_velocities::<S>(m, b.iam, half);
+    let (v, omega) = predicted_velocities::<S>(m, b.iam == Kind::Dem, half);
     ContactState::of(m, b, v, omega)
 }
 
@@ -194,6 +198,7 @@ impl Working {
         self.checked_out = false;
         self.motion.clear();
         self.bodies.clear();
+        self.moves.clear();
         self.predicted.clear();
         self.contacts.clear();
         self.history.clear();
@@ -742,6 +747,9 @@ impl<S: DemScheme> DemSimulation<S> {
         w.motion.par_extend(locals.par_iter().map(|g| g.motion()));
         w.bodies.clear();
         w.bodies.par_extend(locals.par_iter().map(|g| g.body()));
+        w.moves.clear();
+        w.moves
+            .par_extend(locals.par_iter().map(|g| g.iam == Kind::Dem));
         w.contacts.clear();
         w.contacts
             .par_extend(locals.par_iter().map(|g| g.contacts as u32));
@@ -753,8 +761,13 @@ impl<S: DemScheme> DemSimulation<S> {
             .filter(|(_, g)| held::<S>(g.contacts as u32) > 0)
             .for_each(|(h, g)| *h = History::of(g));
         w.next.resize(locals.len(), History::EMPTY);
+        // the owned grains' radius, mass and tag, which the drift's pass leaves as they are
         w.predicted
             .resize(self.data.all().len(), ContactState::default());
+        w.predicted[..locals.len()]
+            .par_iter_mut()
+            .zip(locals.par_iter())
+            .for_each(|(p, g)| *p = g.ghost());
         let (walls, margin) = (&self.walls, self.data.skin());
         w.reachable_walls
             .fill(walls.len(), &mut vec![(); locals.len()], |i, list| {
@@ -923,7 +936,7 @@ impl<S: DemScheme> DemSimulation<S> {
             .par_iter_mut()
             .zip(self.data.all()[n..].par_iter())
             .for_each(|(p, g)| {
-                let (v, omega) = predicted_velocities::<S>(&g.motion(), g.iam, half);
+                let (v, omega) = predicted_velocities::<S>(&g.motion(), g.iam == Kind::Dem, half);
                 *p = ContactState {
                     v,
                     omega,
@@ -943,7 +956,7 @@ impl<S: DemScheme> DemSimulation<S> {
         let n = self.work.contacts.len();
         let (built, support) = (self.data.built_positions(), self.data.support());
         let w = &mut self.work;
-        let (motion, bodies) = (&mut w.motion[..n], &w.bodies[..n]);
+        let (motion, moves) = (&mut w.motion[..n], &w.moves[..n]);
         let (owned, ghosts) = w.predicted.split_at_mut(n);
         let images = self.data.halo().images().filter(|im| im.owners() == n);
         let writer = images.map(|im| im.writer(ghosts));
@@ -959,26 +972,27 @@ impl<S: DemScheme> DemSimulation<S> {
         // in chunks, each a plain loop over its grains, then one over their images
         let (moved2, near_holds) = motion
             .par_chunks_mut(PIECE)
-            .zip(bodies.par_chunks(PIECE).zip(owned.par_chunks_mut(PIECE)))
+            .zip(moves.par_chunks(PIECE).zip(owned.par_chunks_mut(PIECE)))
             .enumerate()
-            .map(move |(c, (motion, (bodies, owned)))| {
+            .map(move |(c, (motion, (moves, owned)))| {
                 let first = c * PIECE;
                 let (mut moved2, mut holds) = (0.0f64, true);
                 let count = motion.len();
-                let (bodies, owned) = (&bodies[..count], &mut owned[..count]);
+                let (moves, owned) = (&moves[..count], &mut owned[..count]);
                 for k in 0..count {
                     prefetch(motion, k + AHEAD);
-                    prefetch(bodies, k + AHEAD);
                     prefetch(owned, k + AHEAD);
                     prefetch(built, first + k + 2 * AHEAD);
                     near.prefetch_point(first + k + 2 * AHEAD);
-                    let (i, m, b, p) = (first + k, &mut motion[k], &bodies[k], &mut owned[k]);
-                    if !S::FIXED_DEM && b.iam == Kind::Dem {
+                    let (i, m, p) = (first + k, &mut motion[k], &mut owned[k]);
+                    if !S::FIXED_DEM && moves[k] {
                         m.v += kick_acceleration::<S>(m.f, fluid, i) * half;
                         m.omega += m.torque * half;
                         m.r += m.v * dt;
                     }
-                    *p = predicted::<S>(m, b, half);
+                    // (radius, mass and tag are the check-out's)
+                    let (v, omega) = predicted_velocities::<S>(m, moves[k], half);
+                    (p.r, p.v, p.omega) = (m.r, v, omega);
                     holds &= S::NO_DEM_CONTACTS || near.holds_point(i, p, support);
                     moved2 = moved2.max(displacement(m, built.get(i)));
                 }
