@@ -429,6 +429,12 @@ impl<'a, P> Sweep<'a, P> {
         }
     }
 
+    /// Whether particle `i` has any candidate (without reading the particle).
+    #[inline(always)]
+    pub fn has_candidates(&self, i: usize) -> bool {
+        !self.lists.of(i).is_empty()
+    }
+
     /// The neighbours of particle `i`, at `r` with smoothing length `h`, among its candidates:
     /// every candidate b with |r_ab| < support·max(h, h_b).
     #[inline(always)]

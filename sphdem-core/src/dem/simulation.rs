@@ -130,6 +130,9 @@ struct Working {
     /// regardless): the one thing the drift's pass needs of the bodies, a byte where a body
     /// takes 48.
     moves: Vec<bool>,
+    /// The inverse mass and moment of inertia of each owned grain, what the contact sum's kick
+    /// needs of its body besides `moves`.
+    inertia: Vec<Inertia>,
     /// What the contacts read of every grain, owned and ghosts: the state at the last contact
     /// evaluation with the velocities predicted to the full step, v + (Δt/2) a and
     /// ω + (Δt/2) α (see the module documentation). A ghost's is its owner's mapped through
@@ -199,6 +202,7 @@ impl Working {
         self.motion.clear();
         self.bodies.clear();
         self.moves.clear();
+        self.inertia.clear();
         self.predicted.clear();
         self.contacts.clear();
         self.history.clear();
@@ -289,16 +293,22 @@ impl<'a> ContactSum<'a> {
         self.contacts += 1;
     }
 
-    /// Store the sum: the grain's accelerations (a moving grain only) with gravity and its
-    /// contact count (the slots of the new history beyond it are stale, never read). Returns
-    /// the accelerations (F/m + g, T/I; those the grain has if it does not move), and the
-    /// number of bodies it touches.
+    /// Store the sum: the grain's accelerations (a grain that `moves` only) with gravity and
+    /// its contact count (the slots of the new history beyond it are stale, never read).
+    /// Returns the accelerations (F/m + g, T/I; those the grain has if it does not move), and
+    /// the number of bodies it touches.
     #[inline(always)]
-    fn finish(self, motion: &mut DemMotion, body: &Body, gravity: DVec3) -> (Accelerations, u32) {
-        let a = if body.iam == Kind::Dem {
+    fn finish(
+        self,
+        motion: &mut DemMotion,
+        moves: bool,
+        inertia: &Inertia,
+        gravity: DVec3,
+    ) -> (Accelerations, u32) {
+        let a = if moves {
             let a = Accelerations {
-                f: self.force * body.inv_mass + gravity,
-                torque: self.torque * body.inv_inertia,
+                f: self.force * inertia.inv_mass + gravity,
+                torque: self.torque * inertia.inv_inertia,
             };
             (motion.f, motion.torque) = (a.f, a.torque);
             a
@@ -322,12 +332,12 @@ struct Scene<'a, S: DemScheme> {
 }
 
 impl<S: DemScheme> Scene<'_, S> {
-    /// Whether grain i, of predicted state `a`, has nothing within reach (no candidate grain,
-    /// wall or surface point): its sum is then empty, gravity alone.
+    /// Whether grain i has nothing within reach (no candidate grain, wall or surface point):
+    /// its sum is then empty, gravity alone. Reads its lists only, not its state.
     #[inline(always)]
-    fn nothing_near(&self, i: usize, a: &ContactState) -> bool {
+    fn nothing_near(&self, i: usize) -> bool {
         // (without contacts between grains the near lists are never built)
-        (S::NO_DEM_CONTACTS || !self.grains.neighbours(i, a.r, a.radius).has_candidates())
+        (S::NO_DEM_CONTACTS || !self.grains.has_candidates(i))
             && self.reachable.of(i).is_empty()
             && self.surface.is_none_or(|(_, lists)| lists.of(i).is_empty())
     }
@@ -342,7 +352,8 @@ impl<S: DemScheme> Scene<'_, S> {
         a: &ContactState,
         mut sum: ContactSum<'_>,
         motion: &mut DemMotion,
-        body: &Body,
+        moves: bool,
+        inertia: &Inertia,
     ) -> (Accelerations, u32) {
         let p = &self.p;
         if !S::NO_DEM_CONTACTS {
@@ -373,8 +384,16 @@ impl<S: DemScheme> Scene<'_, S> {
             let tag = PARTICLE_WALL_TAG;
             sum.add::<S>(a.omega, tag, &c, a.mass, a.radius, DVec3::ZERO, p);
         }
-        sum.finish(motion, body, p.gravity)
+        sum.finish(motion, moves, inertia, p.gravity)
     }
+}
+
+/// The inverse mass and moment of inertia of a grain, 1/m and 1/I (a step multiplies by them:
+/// F·(1/m), T·(1/I)).
+#[derive(Copy, Clone, Debug, Default)]
+struct Inertia {
+    inv_mass: f64,
+    inv_inertia: f64,
 }
 
 /// A grain's linear and angular accelerations, F/m and T/I: handed from its contact sum to its
@@ -750,6 +769,11 @@ impl<S: DemScheme> DemSimulation<S> {
         w.moves.clear();
         w.moves
             .par_extend(locals.par_iter().map(|g| g.iam == Kind::Dem));
+        w.inertia.clear();
+        w.inertia.par_extend(w.bodies.par_iter().map(|b| Inertia {
+            inv_mass: b.inv_mass,
+            inv_inertia: b.inv_inertia,
+        }));
         w.contacts.clear();
         w.contacts
             .par_extend(locals.par_iter().map(|g| g.contacts as u32));
@@ -1019,13 +1043,15 @@ impl<S: DemScheme> DemSimulation<S> {
     fn kick(&mut self, dt: f64) -> bool {
         let half = 0.5 * dt;
         let n = self.work.contacts.len();
-        let (motion, bodies) = (&mut self.work.motion[..n], &self.work.bodies[..n]);
+        let (motion, moves) = (&mut self.work.motion[..n], &self.work.moves[..n]);
         let fluid = &self.work.fluid;
         motion
             .par_iter_mut()
-            .zip(bodies.par_iter())
+            .zip(moves.par_iter())
             .enumerate()
-            .map(|(i, (m, b))| second_half_kick::<S>(m, Accelerations::of(m), b, fluid, i, half))
+            .map(|(i, (m, &moves))| {
+                second_half_kick::<S>(m, Accelerations::of(m), moves, fluid, i, half)
+            })
             .reduce(|| true, |a, b| a && b)
     }
 
@@ -1043,9 +1069,10 @@ impl<S: DemScheme> DemSimulation<S> {
             .particle_walls
             .as_ref()
             .filter(|_| S::WALL_PARTICLE_CONTACTS);
-        let (predicted, bodies, fluid, wall_lists, near) = (
+        let (predicted, moves, inertia, fluid, wall_lists, near) = (
             &w.predicted,
-            &w.bodies,
+            &w.moves,
+            &w.inertia,
             &w.fluid,
             &w.wall_lists,
             w.near.lists(),
@@ -1062,20 +1089,29 @@ impl<S: DemScheme> DemSimulation<S> {
             .par_iter_mut()
             .zip(w.contacts.par_iter_mut())
             .zip(w.history.par_iter().zip(w.next.par_iter_mut()))
-            .zip(predicted[..n].par_iter().zip(bodies[..n].par_iter()))
+            .zip(
+                predicted[..n]
+                    .par_iter()
+                    .zip(moves.par_iter().zip(inertia.par_iter())),
+            )
             .enumerate()
             .with_max_len(BALANCE)
-            .map(move |(i, (((motion, count), (old, new)), (a, body)))| {
-                // (the sum is made in each branch, so that the empty one stays in registers)
-                let (acc, touching) = if scene.nothing_near(i, a) {
-                    ContactSum::new::<S>(count, old, new, a.radius).finish(motion, body, gravity)
-                } else {
-                    let sum = ContactSum::new::<S>(count, old, new, a.radius);
-                    scene.sum(i, a, sum, motion, body)
-                };
-                let sound = !kick || second_half_kick::<S>(motion, acc, body, fluid, i, half);
-                (touching, sound)
-            })
+            .map(
+                move |(i, (((motion, count), (old, new)), (a, (&moves, inertia))))| {
+                    // (the sum is made in each branch, so that the empty one stays in registers)
+                    let (acc, touching) = if scene.nothing_near(i) {
+                        // (the radius is the torque's arm, and there is no contact: a grain in
+                        // free flight does not read its predicted state)
+                        let sum = ContactSum::new::<S>(count, old, new, 0.0);
+                        sum.finish(motion, moves, inertia, gravity)
+                    } else {
+                        let sum = ContactSum::new::<S>(count, old, new, a.radius);
+                        scene.sum(i, a, sum, motion, moves, inertia)
+                    };
+                    let sound = !kick || second_half_kick::<S>(motion, acc, moves, fluid, i, half);
+                    (touching, sound)
+                },
+            )
             .reduce(|| (0, true), |(c1, s1), (c2, s2)| (c1.max(c2), s1 && s2));
         std::mem::swap(&mut w.history, &mut w.next);
         // the first grain that touches more bodies than its history holds (with friction)
@@ -1153,19 +1189,19 @@ fn kick_acceleration<S: DemScheme>(f: DVec3, fluid: &[DVec3], i: usize) -> DVec3
     }
 }
 
-/// The second half kick of owned grain `i` of accelerations `a` (a moving one:
+/// The second half kick of owned grain `i` of accelerations `a` (if it `moves`:
 /// v ← v + (Δt/2)(a + a_fluid), ω ← ω + (Δt/2) α, `half` = Δt/2). Returns true if its motion is
 /// finite (false also for a motion of components near f64::MAX: the caller then checks).
 #[inline(always)]
 fn second_half_kick<S: DemScheme>(
     m: &mut DemMotion,
     a: Accelerations,
-    b: &Body,
+    moves: bool,
     fluid: &[DVec3],
     i: usize,
     half: f64,
 ) -> bool {
-    if !S::FIXED_DEM && b.iam == Kind::Dem {
+    if !S::FIXED_DEM && moves {
         m.v += kick_acceleration::<S>(a.f, fluid, i) * half;
         m.omega += a.torque * half;
     }
