@@ -539,13 +539,6 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
         }
     }
 
-    /// Whether any candidate is left (a particle with none skips its whole pair loop, the
-    /// set-up of its terms included).
-    #[inline(always)]
-    pub fn has_candidates(&self) -> bool {
-        !self.candidates.as_slice().is_empty()
-    }
-
     /// Call `f` with every candidate, unfiltered, four at a time side by side: ([b₀, b₁, b₂,
     /// b₃], r_ab in lanes, |r_ab|² in lanes), in candidate order. For lists whose candidates
     /// beyond the support add exactly nothing: the [`NearLists`], in sums of terms proportional
@@ -657,14 +650,14 @@ impl<V: Vector> NearLists<V> {
     /// These lists, with each listed point's budget widened to half its gap to the nearest
     /// candidate they leave out: g_a/2 with g_a = h_a·(min_b |r_ab|/max(h_a, h_b) − support)
     /// over the candidates b left out (infinite if none is), which is at least the skin's
-    /// budget (to rounding), every left-out b being beyond (1 + skin)·support·max(h_a, h_b). The lists
-    /// still hold every neighbour: a pair left out came closer by at most δ_a + δ_b <
-    /// g_a/2 + g_b/2 ≤ |r_ab| − support·max(h_a, h_b) (b's gap counts a among its own
-    /// candidates, the Verlet lists being symmetric). Points without lists of their own (ghosts)
-    /// keep the skin's budget, unless [`NearLists::share_budgets`] gives them their owners'.
-    /// For points that stay at about the same distance from their neighbours while they move
-    /// (grains falling together, a lattice), which then keep their lists for longer. The lists
-    /// are the same; only the test of whether they hold changes.
+    /// budget (to rounding), every left-out b being beyond (1 + skin)·support·max(h_a, h_b).
+    /// The lists still hold every neighbour: a pair left out came closer by at most
+    /// δ_a + δ_b < g_a/2 + g_b/2 ≤ |r_ab| − support·max(h_a, h_b) (b's gap counts a among its
+    /// own candidates, the Verlet lists being symmetric). Points without lists of their own
+    /// (ghosts) keep the skin's budget, unless [`NearLists::share_budgets`] gives them their
+    /// owners'. For points that stay at about the same distance from their neighbours while
+    /// they move (grains falling together, a lattice), which then keep their lists for longer.
+    /// The lists are the same; only the test of whether they hold changes.
     pub fn widened(self) -> Self {
         NearLists {
             widened: true,
