@@ -625,6 +625,8 @@ pub struct NearLists<V: Vector> {
     skin: f64,
     /// Whether each point's budget is its own gap ([`NearLists::widened`]).
     widened: bool,
+    /// The listed points' budgets of the last build, kept so that a build allocates nothing.
+    budgets: Vec<f64>,
 }
 
 impl<V: Vector> Default for NearLists<V> {
@@ -644,6 +646,7 @@ impl<V: Vector> NearLists<V> {
             verlet_build: 0,
             skin,
             widened: false,
+            budgets: Vec::new(),
         }
     }
 
@@ -675,8 +678,10 @@ impl<V: Vector> NearLists<V> {
         support: f64,
     ) {
         let equal_h = equal_smoothing_lengths(points);
-        let mut nearest_out = vec![f64::INFINITY; n];
-        self.lists.fill(verlet.points, &mut nearest_out, |i, list| {
+        let mut budgets = std::mem::take(&mut self.budgets);
+        budgets.clear();
+        budgets.resize(n, f64::INFINITY);
+        self.lists.fill(verlet.points, &mut budgets, |i, list| {
             let a = &points[i];
             let (r, h) = (a.position(), a.smoothing_length());
             let neighbours = Neighbours::new(verlet, i, points, r, h, support);
@@ -693,7 +698,7 @@ impl<V: Vector> NearLists<V> {
         self.built_from
             .extend(points.iter().enumerate().map(|(i, p)| {
                 let h = p.smoothing_length();
-                let budget = match nearest_out.get(i) {
+                let budget = match budgets.get(i) {
                     Some(&q2) if self.widened => 0.5 * h * (q2.sqrt() - support),
                     _ => half_skin * h,
                 };
@@ -703,6 +708,7 @@ impl<V: Vector> NearLists<V> {
                     budget,
                 }
             }));
+        self.budgets = budgets;
     }
 
     /// Give each ghost that is an image of an owned point (`images`, made on this rank) its
