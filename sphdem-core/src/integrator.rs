@@ -34,7 +34,7 @@ use crate::globals::Globals;
 use crate::halo::Halo;
 use crate::hooks::CustomSim;
 use crate::kernel::{KernelShape, KernelValue, Normalised, ScaledKernel};
-use crate::lanes::{F64x2, F64x4, Lanes, Real, Wide};
+use crate::lanes::{F64x2, Group, Lanes, Real, Wide, GROUP};
 use crate::neighbours::{equal_smoothing_lengths, Located, NearLists};
 use crate::params::Params;
 use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
@@ -565,11 +565,11 @@ impl<S: Scheme> Simulation<S> {
                     return 1.0;
                 }
                 let k = ScaledKernel::new::<S::Kernel, S::V>(a.h);
-                let ka = k.splat::<F64x4>();
+                let ka = k.splat::<Group>();
                 let pad = a.weightless();
                 let mut sum = F64x2::splat(0.0);
-                neighbours.candidate_quads(&pad, |b, _, r2| {
-                    let m_b = F64x4::from_fn(|k| b[k].mass);
+                neighbours.candidate_groups(&pad, |b, _, r2| {
+                    let m_b = Group::from_fn(|k| b[k].mass);
                     sum += omega_term::<S::Kernel, S::V, _>(&ka, r2.sqrt(), m_b);
                 });
                 omega::<S::Kernel, S::V>(&k, a.mass, a.dens, sum.sum())
@@ -607,7 +607,7 @@ impl<S: Scheme> Simulation<S> {
     ) {
         let visc = self.visc;
         let inv_w_psep = self.inv_w_psep;
-        let support2 = F64x4::splat(<S::Kernel as KernelShape>::SUPPORT.powi(2));
+        let support2 = Group::splat(<S::Kernel as KernelShape>::SUPPORT.powi(2));
         let locals = self.data.locals();
         let near = self.near.lists();
         self.data
@@ -618,17 +618,17 @@ impl<S: Scheme> Simulation<S> {
                         ..Default::default()
                     };
                 }
-                // four neighbours per instruction: a's state in every lane, its neighbours side by side
-                let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x4>();
+                // a group of neighbours per instruction: a's state in every lane, they side by side
+                let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<Group>();
                 let (a4, pad) = (
-                    ForceState::<Lanes<S::V, F64x4>>::gather([a; 4]),
+                    ForceState::<Lanes<S::V, Group>>::gather([a; GROUP]),
                     a.weightless(),
                 );
                 let reach2_a = support2 * a4.h * a4.h;
                 let (mut fp, mut fv) = (Lanes::<S::V>::default(), Lanes::<S::V>::default());
-                let (mut vsig, mut hbar) = (F64x4::splat(0.0), F64x4::splat(a.h));
-                neighbours.candidate_quads(&pad, |b4, dr, r2| {
-                    let b = ForceState::<Lanes<S::V, F64x4>>::gather(b4);
+                let (mut vsig, mut hbar) = (Group::splat(0.0), Group::splat(a.h));
+                neighbours.candidate_groups(&pad, |group, dr, r2| {
+                    let b = ForceState::<Lanes<S::V, Group>>::gather(group);
                     let r = r2.sqrt();
                     let (pr, [f_a, f_b]) =
                         pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a4.vhat, b.h, b.vhat, dr, r);
@@ -663,7 +663,7 @@ impl<S: Scheme> Simulation<S> {
                     };
                     // plain comparisons (neither can be NaN here): f64::max/min's NaN handling
                     // costs three instructions on the loop's critical path
-                    vsig = r2.select_below(reach2, v, F64x4::splat(0.0)).larger(vsig);
+                    vsig = r2.select_below(reach2, v, Group::splat(0.0)).larger(vsig);
                     // with one h, h̄ = h_a: the initial value
                     if !EQUAL_H {
                         hbar = r2.select_below(reach2, pr.hbar, hbar).smaller(hbar);
@@ -707,7 +707,7 @@ impl<S: Scheme> Simulation<S> {
     ) {
         let locals = self.data.locals();
         let near = self.near.lists();
-        let delta_c = F64x4::splat(S::DELTA_SPH.unwrap_or(0.0) * self.params.spsound);
+        let delta_c = Group::splat(S::DELTA_SPH.unwrap_or(0.0) * self.params.spsound);
         let corrections = &self.corrections;
         self.data.gather_in(near, states, sums, |i, a, neighbours| {
             if !evolves_density::<S>(&locals[i]) {
@@ -718,19 +718,19 @@ impl<S: Scheme> Simulation<S> {
             } else {
                 GradientCorrection::IDENTITY
             };
-            // four neighbours per instruction: a's state in every lane, its neighbours side by side
+            // a group of neighbours per instruction: a's state in every lane, they side by side
             let k = ScaledKernel::new::<S::Kernel, S::V>(a.h);
-            let ka = k.splat::<F64x4>();
+            let ka = k.splat::<Group>();
             let (a4, pad) = (
-                EndState::<Lanes<S::V, F64x4>>::gather([a; 4]),
+                EndState::<Lanes<S::V, Group>>::gather([a; GROUP]),
                 a.weightless(),
             );
             let mut dddt = F64x2::splat(0.0);
             // with VAR_H: the diffusion apart from the continuity sum, which Ω divides; Σ m ∂W/∂h
             let (mut diffusion, mut omega_sum) = (F64x2::splat(0.0), F64x2::splat(0.0));
             let mut shift = ShiftSums::<Lanes<S::V>>::default();
-            neighbours.candidate_quads(&pad, |b4, dr, r2| {
-                let b = EndState::<Lanes<S::V, F64x4>>::gather(b4);
+            neighbours.candidate_groups(&pad, |group, dr, r2| {
+                let b = EndState::<Lanes<S::V, Group>>::gather(group);
                 let r = r2.sqrt();
                 let (pr, [f_a, _]) =
                     pair::<S::Kernel, S::V, _, EQUAL_H>(&ka, a4.vhat, b.h, b.vhat, dr, r);
@@ -786,14 +786,14 @@ impl<S: Scheme> Simulation<S> {
                 if !evolves_density::<S>(&locals[i]) {
                     return GradientCorrection::IDENTITY;
                 }
-                let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<F64x4>();
+                let ka = ScaledKernel::new::<S::Kernel, S::V>(a.h).splat::<Group>();
                 let (a4, pad) = (
-                    EndState::<Lanes<S::V, F64x4>>::gather([a; 4]),
+                    EndState::<Lanes<S::V, Group>>::gather([a; GROUP]),
                     a.weightless(),
                 );
                 let mut m = CorrectionSums::<Lanes<S::V>>::default();
-                neighbours.candidate_quads(&pad, |b4, dr, r2| {
-                    let b = EndState::<Lanes<S::V, F64x4>>::gather(b4);
+                neighbours.candidate_groups(&pad, |group, dr, r2| {
+                    let b = EndState::<Lanes<S::V, Group>>::gather(group);
                     let (pr, [f_a, _]) =
                         pair::<S::Kernel, S::V, _, false>(&ka, a4.vhat, b.h, b.vhat, dr, r2.sqrt());
                     m.add(pr.dr, continuity_gradient::<S, _>(&pr, f_a), b.vol);

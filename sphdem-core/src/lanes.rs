@@ -1,17 +1,19 @@
-//! Four neighbours per instruction (where the build targets AVX): the pair terms are written once over a scalar type
-//! [`Real`] and a vector type [`PairVector`], and run either on one pair (f64 and the spatial
-//! [`Vector`]) or on several side by side ([`F64x2`], [`F64x4`] and [`Lanes`], the same quantity
-//! for two or four neighbours). On x86-64 an [`F64x2`] is one 128-bit SSE2 register (SSE2 is
-//! part of the architecture's baseline) and an [`F64x4`] one 256-bit AVX register where the
-//! build targets AVX (`.cargo/config.toml` builds for the building CPU), two [`F64x2`]
-//! elsewhere; each arithmetic operation of a pair term then serves four neighbours.
+//! Four neighbours per instruction where the build targets AVX, eight where it targets AVX-512:
+//! the pair terms are written once over a scalar type [`Real`] and a vector type [`PairVector`],
+//! and run either on one pair (f64 and the spatial [`Vector`]) or on several side by side
+//! ([`F64x2`], [`F64x4`], `F64x8` and [`Lanes`], the same quantity for two, four or eight
+//! neighbours). On x86-64 an [`F64x2`] is one 128-bit SSE2 register (SSE2 is part of the
+//! architecture's baseline), an [`F64x4`] one 256-bit AVX register where the build targets AVX
+//! (`.cargo/config.toml` builds for the building CPU), two [`F64x2`] elsewhere, and an `F64x8`
+//! (built only where the build targets AVX-512 F and DQ) one 512-bit register. The pair sums
+//! take their candidates a [`Group`] at a time: eight lanes with AVX-512, four elsewhere.
 //!
-//! The pair sums take the candidates of a near list four at a time but add them on two lanes:
-//! lanes 0 and 1 of each term, then lanes 2 and 3 (`F64x2 += F64x4`), so lane 0 sums the
-//! even-numbered candidates and lane 1 the odd ones, in list order, and the two lanes are added
-//! at the end. That order depends on the neighbour lists only, so the sums are the same on any
-//! number of threads and ranks and on any CPU (with or without AVX), and the same, bit for bit,
-//! as those of the two-lane sums before the four-lane ones.
+//! The pair sums take the candidates of a near list a group at a time but add them on two
+//! lanes: lanes 0 and 1 of each term, then lanes 2 and 3, and so on (`F64x2 += Group`), so lane
+//! 0 sums the even-numbered candidates and lane 1 the odd ones, in list order, and the two lanes
+//! are added at the end. That order depends on the neighbour lists only, so the sums are the
+//! same on any number of threads and ranks and on any CPU (with or without AVX or AVX-512), and
+//! the same, bit for bit, as those of the two-lane sums before the wider ones.
 
 use crate::vector::Vector;
 use std::fmt::Debug;
@@ -431,6 +433,13 @@ pub trait Wide: Real {
     fn smallest(self) -> f64;
     /// Lane by lane, `then` where this lane is below the same lane of `limit`, else `otherwise`.
     fn select_below(self, limit: Self, then: Self, otherwise: Self) -> Self;
+    /// The columns of the first eight f64 of `N` rows, `N` the number of lanes: column d holds
+    /// element d of each row, row k in lane k. Element by element, as [`Wide::from_fn`] of
+    /// each column, unless a type has a transpose ([`F64x8`]: one load per row).
+    #[inline(always)]
+    fn columns8<const N: usize>(rows: [&[f64; 8]; N]) -> [Self; 8] {
+        std::array::from_fn(|d| Self::from_fn(|k| rows[k][d]))
+    }
 }
 
 impl Wide for F64x2 {
@@ -702,6 +711,383 @@ mod quad_pairs {
     }
 }
 
+/// The lanes of the pair sums' groups: eight ([`F64x8`], one AVX-512 register) where the build
+/// targets AVX-512 (F and DQ), four ([`F64x4`]) elsewhere. The sums keep them on two lanes
+/// (`F64x2 += Group`), so the results are the same, bit for bit, whichever it is.
+#[cfg(all(
+    target_arch = "x86_64",
+    target_feature = "avx512f",
+    target_feature = "avx512dq"
+))]
+pub type Group = F64x8;
+/// The lanes of the pair sums' groups (see the AVX-512 build's [`Group`]): four here.
+#[cfg(not(all(
+    target_arch = "x86_64",
+    target_feature = "avx512f",
+    target_feature = "avx512dq"
+)))]
+pub type Group = F64x4;
+/// The number of lanes of a [`Group`]: candidates per group of the pair sums.
+pub const GROUP: usize = <Group as Wide>::N;
+
+/// Eight f64 lanes in one 512-bit AVX-512 register (built only where the build targets AVX-512
+/// F and DQ; [`Group`] is then this type).
+#[cfg(all(
+    target_arch = "x86_64",
+    target_feature = "avx512f",
+    target_feature = "avx512dq"
+))]
+pub use octo::F64x8;
+
+#[cfg(all(
+    target_arch = "x86_64",
+    target_feature = "avx512f",
+    target_feature = "avx512dq"
+))]
+mod octo {
+    use super::{F64x2, F64x4, Real, Wide};
+    use std::arch::x86_64::*;
+    use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
+
+    /// Eight f64 lanes: one `__m512d`.
+    #[derive(Copy, Clone, Debug)]
+    pub struct F64x8(__m512d);
+
+    impl Default for F64x8 {
+        #[inline(always)]
+        fn default() -> Self {
+            F64x8::splat(0.0)
+        }
+    }
+
+    /// The one-instruction operations on a `__m512d` (the module is compiled only where the build
+    /// targets AVX-512 F and DQ): add, sub, mul, div; `larger`, `smaller` (VMAXPD, VMINPD: x
+    /// where x > y, x < y, else y, as SSE2's); neg (the sign bit flipped, DQ's VXORPD).
+    macro_rules! octo_ops {
+        ($($name:ident = $intrinsic:ident),*) => {$(
+            #[inline(always)]
+            fn $name(x: __m512d, y: __m512d) -> __m512d {
+                // SAFETY: the build targets AVX-512 F and DQ
+                unsafe { $intrinsic(x, y) }
+            }
+        )*};
+    }
+    octo_ops!(
+        add = _mm512_add_pd,
+        sub = _mm512_sub_pd,
+        mul = _mm512_mul_pd,
+        div = _mm512_div_pd,
+        max = _mm512_max_pd,
+        min = _mm512_min_pd,
+        xor = _mm512_xor_pd
+    );
+
+    /// `then` in the lanes where x < y (`LE`: x ≤ y), `otherwise` in the others.
+    #[inline(always)]
+    fn select<const LE: bool>(
+        x: __m512d,
+        y: __m512d,
+        then: __m512d,
+        otherwise: __m512d,
+    ) -> __m512d {
+        // SAFETY: the build targets AVX-512 F
+        unsafe {
+            let mask = if LE {
+                _mm512_cmp_pd_mask::<_CMP_LE_OS>(x, y)
+            } else {
+                _mm512_cmp_pd_mask::<_CMP_LT_OS>(x, y)
+            };
+            _mm512_mask_blend_pd(mask, otherwise, then)
+        }
+    }
+
+    impl F64x8 {
+        /// The lanes.
+        #[inline(always)]
+        pub fn lanes(self) -> [f64; 8] {
+            let mut out = [0.0; 8];
+            // SAFETY: the build targets AVX-512 F; `out` holds eight f64
+            unsafe { _mm512_storeu_pd(out.as_mut_ptr(), self.0) };
+            out
+        }
+        /// The columns of eight rows of eight: column d holds element d of each row, row k in
+        /// lane k (eight loads and 24 shuffles, where gathering element by element takes 64
+        /// loads and 56 inserts).
+        #[inline(always)]
+        pub fn columns(rows: [&[f64; 8]; 8]) -> [F64x8; 8] {
+            // SAFETY: the build targets AVX-512 F; each row holds eight f64
+            unsafe {
+                let r = rows.map(|r| _mm512_loadu_pd(r.as_ptr()));
+                // rows 2i and 2i + 1 interleaved: the even elements of both, then the odd ones
+                let (t0, t1) = (
+                    _mm512_unpacklo_pd(r[0], r[1]),
+                    _mm512_unpackhi_pd(r[0], r[1]),
+                );
+                let (t2, t3) = (
+                    _mm512_unpacklo_pd(r[2], r[3]),
+                    _mm512_unpackhi_pd(r[2], r[3]),
+                );
+                let (t4, t5) = (
+                    _mm512_unpacklo_pd(r[4], r[5]),
+                    _mm512_unpackhi_pd(r[4], r[5]),
+                );
+                let (t6, t7) = (
+                    _mm512_unpacklo_pd(r[6], r[7]),
+                    _mm512_unpackhi_pd(r[6], r[7]),
+                );
+                // 128-bit blocks 0 and 2 (or 1 and 3) of x, then those of y
+                const EVEN: i32 = 0b10_00_10_00;
+                const ODD: i32 = 0b11_01_11_01;
+                let even = |x, y| _mm512_shuffle_f64x2::<EVEN>(x, y);
+                let odd = |x, y| _mm512_shuffle_f64x2::<ODD>(x, y);
+                // [d of rows 0, 1 | d + 4 of rows 0, 1 | d of rows 2, 3 | d + 4 of rows 2, 3]
+                let (u0, u1, u2, u3) = (even(t0, t2), odd(t0, t2), even(t1, t3), odd(t1, t3));
+                let (u4, u5, u6, u7) = (even(t4, t6), odd(t4, t6), even(t5, t7), odd(t5, t7));
+                [
+                    even(u0, u4),
+                    even(u2, u6),
+                    even(u1, u5),
+                    even(u3, u7),
+                    odd(u0, u4),
+                    odd(u2, u6),
+                    odd(u1, u5),
+                    odd(u3, u7),
+                ]
+                .map(F64x8)
+            }
+        }
+        /// Lanes 0 to 3, and lanes 4 to 7.
+        #[inline(always)]
+        pub fn halves(self) -> [F64x4; 2] {
+            // SAFETY: the build targets AVX-512 F
+            let [lo, hi] = unsafe {
+                [
+                    _mm512_castpd512_pd256(self.0),
+                    _mm512_extractf64x4_pd::<1>(self.0),
+                ]
+            };
+            [F64x4(lo), F64x4(hi)]
+        }
+    }
+
+    macro_rules! octo_arithmetic {
+        ($($trait:ident $method:ident $op:ident),*) => {$(
+            impl $trait for F64x8 {
+                type Output = Self;
+                #[inline(always)]
+                fn $method(self, o: Self) -> Self {
+                    F64x8($op(self.0, o.0))
+                }
+            }
+        )*};
+    }
+    octo_arithmetic!(Add add add, Sub sub sub, Mul mul mul, Div div div);
+    impl Mul<f64> for F64x8 {
+        type Output = Self;
+        #[inline(always)]
+        fn mul(self, s: f64) -> Self {
+            self * F64x8::splat(s)
+        }
+    }
+    impl Neg for F64x8 {
+        type Output = Self;
+        #[inline(always)]
+        fn neg(self) -> Self {
+            F64x8(xor(self.0, F64x8::splat(-0.0).0))
+        }
+    }
+    impl AddAssign for F64x8 {
+        #[inline(always)]
+        fn add_assign(&mut self, o: Self) {
+            *self = *self + o;
+        }
+    }
+    impl SubAssign for F64x8 {
+        #[inline(always)]
+        fn sub_assign(&mut self, o: Self) {
+            *self = *self - o;
+        }
+    }
+
+    impl Real for F64x8 {
+        #[inline(always)]
+        fn splat(x: f64) -> Self {
+            // SAFETY: the build targets AVX-512 F
+            F64x8(unsafe { _mm512_set1_pd(x) })
+        }
+        #[inline(always)]
+        fn sqrt(self) -> Self {
+            // SAFETY: the build targets AVX-512 F
+            F64x8(unsafe { _mm512_sqrt_pd(self.0) })
+        }
+        #[inline(always)]
+        fn abs(self) -> Self {
+            // SAFETY: the build targets AVX-512 F
+            F64x8(unsafe { _mm512_abs_pd(self.0) })
+        }
+        #[inline(always)]
+        fn map(self, f: impl Fn(f64) -> f64) -> Self {
+            let x = self.lanes().map(f);
+            F64x8::from_fn(|k| x[k])
+        }
+        #[inline(always)]
+        fn select_le(self, limit: f64, then: Self, otherwise: Self) -> Self {
+            F64x8(select::<true>(
+                self.0,
+                F64x8::splat(limit).0,
+                then.0,
+                otherwise.0,
+            ))
+        }
+        #[inline(always)]
+        fn select_lt(self, limit: f64, then: Self, otherwise: Self) -> Self {
+            self.select_below(F64x8::splat(limit), then, otherwise)
+        }
+        #[inline(always)]
+        fn larger(self, y: Self) -> Self {
+            F64x8(max(self.0, y.0))
+        }
+        #[inline(always)]
+        fn smaller(self, y: Self) -> Self {
+            F64x8(min(self.0, y.0))
+        }
+    }
+
+    impl Wide for F64x8 {
+        const N: usize = 8;
+        #[inline(always)]
+        fn from_fn(f: impl Fn(usize) -> f64) -> Self {
+            // SAFETY: the build targets AVX-512 F
+            F64x8(unsafe { _mm512_setr_pd(f(0), f(1), f(2), f(3), f(4), f(5), f(6), f(7)) })
+        }
+        /// The halves' sums added: ((0 + 1) + (2 + 3)) + ((4 + 5) + (6 + 7)).
+        #[inline(always)]
+        fn sum(self) -> f64 {
+            let [lo, hi] = self.halves();
+            lo.sum() + hi.sum()
+        }
+        #[inline(always)]
+        fn largest(self) -> f64 {
+            let [lo, hi] = self.halves();
+            lo.largest().larger(hi.largest())
+        }
+        #[inline(always)]
+        fn smallest(self) -> f64 {
+            let [lo, hi] = self.halves();
+            lo.smallest().smaller(hi.smallest())
+        }
+        #[inline(always)]
+        fn select_below(self, limit: Self, then: Self, otherwise: Self) -> Self {
+            F64x8(select::<false>(self.0, limit.0, then.0, otherwise.0))
+        }
+        /// One load per row and the transpose [`F64x8::columns`].
+        #[inline(always)]
+        fn columns8<const N: usize>(rows: [&[f64; 8]; N]) -> [Self; 8] {
+            const { assert!(N == 8, "one row per lane") };
+            F64x8::columns(std::array::from_fn(|k| rows[k]))
+        }
+    }
+
+    /// A sum over eight lanes kept on two: lanes 0 and 1 of the terms are added first, then 2
+    /// and 3, 4 and 5, 6 and 7, so that candidates taken eight at a time reach each of the two
+    /// lanes in the order two (or four) at a time gives, bit for bit.
+    impl AddAssign<F64x8> for F64x2 {
+        #[inline(always)]
+        fn add_assign(&mut self, o: F64x8) {
+            let [lo, hi] = o.halves();
+            *self += lo;
+            *self += hi;
+        }
+    }
+    /// As the sum ([`F64x2`]'s `AddAssign<F64x8>`).
+    impl SubAssign<F64x8> for F64x2 {
+        #[inline(always)]
+        fn sub_assign(&mut self, o: F64x8) {
+            let [lo, hi] = o.halves();
+            *self -= lo;
+            *self -= hi;
+        }
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+
+        /// Values with the cases the sums meet: signs, zero, equal pairs, infinity and NaN.
+        const X: [f64; 8] = [1.5, -2.25, 0.0, 3.0, f64::INFINITY, f64::NAN, 1e-300, 7.0];
+
+        fn agrees8(lane: impl Fn(F64x8, F64x8) -> F64x8, alone: impl Fn(f64, f64) -> f64) {
+            let same = |got: f64, want: f64| {
+                got.to_bits() == want.to_bits() || got.is_nan() && want.is_nan()
+            };
+            // every pair of values in every lane: x and y rotated by i and j
+            for i in 0..8 {
+                for j in 0..8 {
+                    let x: [f64; 8] = std::array::from_fn(|k| X[(i + k) % 8]);
+                    let y: [f64; 8] = std::array::from_fn(|k| X[(j + k) % 8]);
+                    let got = lane(F64x8::from_fn(|k| x[k]), F64x8::from_fn(|k| y[k])).lanes();
+                    for k in 0..8 {
+                        let want = alone(x[k], y[k]);
+                        assert!(same(got[k], want), "{}, {}, lane {k}", x[k], y[k]);
+                    }
+                }
+            }
+        }
+
+        #[test]
+        fn every_lane_operation_on_eight_lanes_is_the_scalar_one_lane_by_lane() {
+            agrees8(|x, y| x + y, |x, y| x + y);
+            agrees8(|x, y| x - y, |x, y| x - y);
+            agrees8(|x, y| x * y, |x, y| x * y);
+            agrees8(|x, y| x / y, |x, y| x / y);
+            agrees8(|x, _| -x, |x, _| -x);
+            agrees8(|x, _| x.sqrt(), |x, _| x.sqrt());
+            agrees8(|x, _| x.abs(), |x, _| x.abs());
+            agrees8(|x, y| x.larger(y), |x, y| x.larger(y));
+            agrees8(|x, y| x.smaller(y), |x, y| x.smaller(y));
+            agrees8(|x, y| x.select_le(1.5, x, y), |x, y| x.select_le(1.5, x, y));
+            agrees8(|x, y| x.select_lt(1.5, x, y), |x, y| x.select_lt(1.5, x, y));
+            agrees8(|x, y| x.select_below(y, x, y), |x, y| x.select_lt(y, x, y));
+            agrees8(|x, _| x.map(f64::cos), |x, _| x.cos());
+        }
+
+        #[test]
+        fn columns_transpose_eight_rows_as_element_by_element() {
+            let rows: [[f64; 8]; 8] =
+                std::array::from_fn(|k| std::array::from_fn(|d| (10 * k + d) as f64 - 0.5));
+            let want: [[f64; 8]; 8] = std::array::from_fn(|d| std::array::from_fn(|k| rows[k][d]));
+            let refs: [&[f64; 8]; 8] = std::array::from_fn(|k| &rows[k]);
+            assert_eq!(F64x8::columns(refs).map(|c| c.lanes()), want);
+            assert_eq!(<F64x8 as Wide>::columns8(refs).map(|c| c.lanes()), want);
+            let by_element: [F64x4; 8] =
+                Wide::columns8(std::array::from_fn::<_, 4, _>(|k| refs[k]));
+            assert_eq!(
+                by_element.map(|c| c.lanes()),
+                std::array::from_fn(|d| [0, 1, 2, 3].map(|k| rows[k][d]))
+            );
+        }
+
+        #[test]
+        fn eight_lanes_summed_on_two_add_them_two_by_two_in_order() {
+            let x = [1e16, 1.0, -1e16, 3.0, 0.5, -1e16, 2.0, 1e16];
+            let eight = F64x8::from_fn(|k| x[k]);
+            let mut two = F64x2::new(0.5, 0.25);
+            two += eight;
+            let lane = |s: f64, o: usize| (((s + x[o]) + x[o + 2]) + x[o + 4]) + x[o + 6];
+            assert_eq!(two.lanes(), [lane(0.5, 0), lane(0.25, 1)]);
+            assert_eq!(
+                eight.halves().map(|h| h.lanes()),
+                [[x[0], x[1], x[2], x[3]], [x[4], x[5], x[6], x[7]]]
+            );
+            assert_eq!(
+                Wide::sum(eight),
+                ((x[0] + x[1]) + (x[2] + x[3])) + ((x[4] + x[5]) + (x[6] + x[7]))
+            );
+            assert_eq!((eight.largest(), eight.smallest()), (1e16, -1e16));
+        }
+    }
+}
+
 /// What the pair terms need of a vector whose components are [`Real`]: a spatial [`Vector`]
 /// (components f64) or [`Lanes`] (components [`F64x2`] or [`F64x4`]).
 pub trait PairVector:
@@ -839,24 +1225,35 @@ impl<V: Vector, R: Wide> AddAssign for Lanes<V, R> {
         *self = *self + o;
     }
 }
-/// Four lanes summed on two ([`F64x2`]'s `AddAssign<F64x4>`), component by component.
-impl<V: Vector> AddAssign<Lanes<V, F64x4>> for Lanes<V> {
-    #[inline(always)]
-    fn add_assign(&mut self, o: Lanes<V, F64x4>) {
-        for d in 0..V::NDIM {
-            self.c[d] += o.c[d];
+/// Four or eight lanes `$wide` summed on two ([`F64x2`]'s `AddAssign<F64x4>`,
+/// `AddAssign<F64x8>`), component by component; and the same for the difference.
+macro_rules! lanes_summed_on_two {
+    ($wide:ty) => {
+        impl<V: Vector> AddAssign<Lanes<V, $wide>> for Lanes<V> {
+            #[inline(always)]
+            fn add_assign(&mut self, o: Lanes<V, $wide>) {
+                for d in 0..V::NDIM {
+                    self.c[d] += o.c[d];
+                }
+            }
         }
-    }
-}
-/// As the sum.
-impl<V: Vector> SubAssign<Lanes<V, F64x4>> for Lanes<V> {
-    #[inline(always)]
-    fn sub_assign(&mut self, o: Lanes<V, F64x4>) {
-        for d in 0..V::NDIM {
-            self.c[d] -= o.c[d];
+        impl<V: Vector> SubAssign<Lanes<V, $wide>> for Lanes<V> {
+            #[inline(always)]
+            fn sub_assign(&mut self, o: Lanes<V, $wide>) {
+                for d in 0..V::NDIM {
+                    self.c[d] -= o.c[d];
+                }
+            }
         }
-    }
+    };
 }
+lanes_summed_on_two!(F64x4);
+#[cfg(all(
+    target_arch = "x86_64",
+    target_feature = "avx512f",
+    target_feature = "avx512dq"
+))]
+lanes_summed_on_two!(F64x8);
 impl<V: Vector, R: Wide> SubAssign for Lanes<V, R> {
     #[inline(always)]
     fn sub_assign(&mut self, o: Self) {

@@ -12,7 +12,7 @@
 //! run through while [`still_near`] says they hold. The grid knows nothing of SPH.
 
 use crate::halo::Images;
-use crate::lanes::{F64x4, Lanes, PairVector, Real, Wide};
+use crate::lanes::{F64x4, Group, Lanes, PairVector, Real, Wide, GROUP};
 use crate::vector::Vector;
 use rayon::prelude::*;
 
@@ -207,6 +207,15 @@ pub trait Located<V: Vector> {
     fn position(&self) -> V;
     /// Smoothing length.
     fn smoothing_length(&self) -> f64;
+    /// The positions of `group` side by side, one per lane: [`Lanes::gather`] of each
+    /// position, unless a type reads them faster (the packed pair states, from a transpose).
+    #[inline(always)]
+    fn positions<R: Wide, const N: usize>(group: [&Self; N]) -> Lanes<V, R>
+    where
+        Self: Sized,
+    {
+        Lanes::gather(group.map(|b| b.position()))
+    }
 }
 
 /// Verlet lists: for each particle, the indices of its candidate neighbours (a superset of its
@@ -223,22 +232,28 @@ pub struct VerletLists {
     builds: u64,
 }
 
-/// Call `f` with the items four at a time and how many of the four are items: ([w, x, y, z],
-/// 4), and for a count that is not a multiple of four a last group ([x, …], n), n = 1, 2 or 3,
-/// whose lanes from n on repeat its last item and are to be replaced by the caller's pads.
+/// Call `f` with the items `N` at a time and how many of the `N` are items: ([w, x, …], N),
+/// and for a count that is not a multiple of `N` a last group ([x, …], n), 0 < n < N, whose
+/// lanes from n on repeat its last item and are to be replaced by the caller's pads.
 #[inline(always)]
-pub(crate) fn in_quads<T>(items: &[T], mut f: impl FnMut([&T; 4], usize)) {
-    let mut quads = items.chunks_exact(4);
-    for q in quads.by_ref() {
-        f([&q[0], &q[1], &q[2], &q[3]], 4);
+pub(crate) fn in_groups<T, const N: usize>(items: &[T], mut f: impl FnMut([&T; N], usize)) {
+    let mut groups = items.chunks_exact(N);
+    for g in groups.by_ref() {
+        f(std::array::from_fn(|k| &g[k]), N);
     }
-    let rest = quads.remainder();
+    let rest = groups.remainder();
     if let Some(last) = rest.last() {
         f(
-            [0, 1, 2, 3].map(|k| rest.get(k).unwrap_or(last)),
+            std::array::from_fn(|k| rest.get(k).unwrap_or(last)),
             rest.len(),
         );
     }
+}
+
+/// [`in_groups`] of four (for the four-lane tests and sums).
+#[inline(always)]
+pub(crate) fn in_quads<T>(items: &[T], f: impl FnMut([&T; 4], usize)) {
+    in_groups::<T, 4>(items, f)
 }
 
 /// Append the kept ones of `n` items to `list`, in order, without a branch: `write(slots, kept)`
@@ -539,47 +554,53 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
         }
     }
 
-    /// Call `f` with every candidate, unfiltered, four at a time side by side: ([b₀, b₁, b₂,
-    /// b₃], r_ab in lanes, |r_ab|² in lanes), in candidate order. For lists whose candidates
-    /// beyond the support add exactly nothing: the [`NearLists`], in sums of terms proportional
-    /// to ∇W, which vanishes there. No test, so no branch and no misprediction in the pair
-    /// loops.
+    /// Call `f` with every candidate, unfiltered, [`GROUP`] (four, or eight with AVX-512) at a
+    /// time side by side: ([b₀, b₁, …], r_ab in lanes, |r_ab|² in lanes), in candidate order.
+    /// For lists whose candidates beyond the support add exactly nothing: the [`NearLists`], in
+    /// sums of terms proportional to ∇W, which vanishes there. No test, so no branch and no
+    /// misprediction in the pair loops.
     ///
-    /// The sums are kept on two lanes (`F64x2 += F64x4` adds lanes 0 and 1, then 2 and 3), so
+    /// The sums are kept on two lanes (`F64x2 += Group` adds lanes 0 and 1, then 2 and 3, …), so
     /// candidates 0, 2, 4, … reach lane 0 and 1, 3, 5, … lane 1, one after the other, and a
-    /// last group of one, two or three is (c, pad, ·, ·), (c, c′, ·, ·) or (c, c′, c″, pad): the
-    /// sums are those of two at a time, an odd count completed by `pad` at r_ab = (h_a, 0, 0)
-    /// (a weightless copy of the particle say, whose terms are zeros), bit for bit. `·` is
-    /// `pad` beyond the support, at r_ab = (2·support·h_a, 0, 0): its terms are exact zeros too
-    /// (added to a sum that starts at +0, they change no bit), and no test over the
-    /// neighbours (|r_ab| < support·h) accepts it.
+    /// last group of n < [`GROUP`] candidates is (c, …, pad, ·, …) for odd n, (c, …, c′, ·, …)
+    /// for even n: the sums are those of two at a time, an odd count completed by `pad` at r_ab
+    /// = (h_a, 0, 0) (a weightless copy of the particle say, whose terms are zeros), bit for
+    /// bit, whatever the group's width. `·` is `pad` beyond the support, at r_ab =
+    /// (2·support·h_a, 0, 0): its terms are exact zeros too (added to a sum that starts at +0,
+    /// they change no bit), and no test over the neighbours (|r_ab| < support·h) accepts it.
     #[inline(always)]
-    pub fn candidate_quads<'b>(
+    pub fn candidate_groups<'b>(
         self,
         pad: &'b P,
-        mut f: impl FnMut([&'b P; 4], Lanes<V, F64x4>, F64x4),
+        mut f: impl FnMut([&'b P; GROUP], Lanes<V, Group>, Group),
     ) where
         'a: 'b,
     {
         let odd = V::from_slice(&[self.h, 0.0, 0.0]);
         let beyond = V::from_slice(&[2.0 * self.support2.sqrt() * self.h, 0.0, 0.0]);
-        in_quads(self.candidates.as_slice(), |j, count| {
-            let b = [0, 1, 2, 3].map(|k| {
+        // (inlined: an outlined group would keep the caller's sums in memory)
+        #[rustfmt::skip]
+        in_groups(self.candidates.as_slice(), #[inline(always)] |j: [&u32; GROUP], count| {
+            let b: [&P; GROUP] = std::array::from_fn(|k| {
                 if k < count {
                     self.candidate(*j[k])
                 } else {
                     pad
                 }
             });
-            let dr = Lanes::gather([0, 1, 2, 3].map(|k| {
-                if k < count {
-                    self.r - b[k].position()
-                } else if k == count && k % 2 == 1 {
-                    odd
-                } else {
-                    beyond
-                }
-            }));
+            let dr = if count == GROUP {
+                Lanes::splat(self.r) - P::positions(b)
+            } else {
+                Lanes::gather::<GROUP>(std::array::from_fn(|k| {
+                    if k < count {
+                        self.r - b[k].position()
+                    } else if k == count && k % 2 == 1 {
+                        odd
+                    } else {
+                        beyond
+                    }
+                }))
+            };
             f(b, dr, dr.dot(dr));
         });
     }
@@ -609,7 +630,7 @@ impl<V: Vector> Located<V> for Point<V> {
 /// [`VerletLists`] within (1 + skin)·support·max(h_a, h_b), in candidate order, and the points
 /// they were built from. With the SPH sums' skin [`NEAR_SKIN`] (the default), about 1.1
 /// candidates per neighbour instead of the Verlet lists' 1.5, so the pair sums run through them
-/// unfiltered ([`Neighbours::candidate_quads`]) while they [`hold`](NearLists::hold), and they
+/// unfiltered ([`Neighbours::candidate_groups`]) while they [`hold`](NearLists::hold), and they
 /// are rebuilt, from the Verlet lists, when they do not.
 ///
 /// Each point has a budget, the distance it may move while the lists hold: half the skin,

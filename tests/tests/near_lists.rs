@@ -4,7 +4,7 @@
 
 use glam::DVec2;
 use sphdem_core::kernel::{KernelShape, Wendland};
-use sphdem_core::lanes::{F64x2, F64x4, PairVector, Real, Wide};
+use sphdem_core::lanes::{F64x2, Group, PairVector, Real, Wide, GROUP};
 use sphdem_core::neighbours::{
     equal_smoothing_lengths, still_near, CellGrid, NearLists, Neighbours, VerletLists, NEAR_SKIN,
 };
@@ -86,18 +86,18 @@ fn near_lists_are_the_verlet_candidates_within_the_near_skin_in_order() {
 }
 
 #[test]
-fn candidate_quads_yield_every_candidate_in_order_and_pad_the_last_group() {
+fn candidate_groups_yield_every_candidate_in_order_and_pad_the_last_group() {
     let (states, lists) = scattered(0.04, 0.5);
-    let mut tails = [0; 4];
+    let mut tails = [0; GROUP];
     for (i, a) in states.iter().enumerate() {
         let pad = a.weightless();
         let mut seen = Vec::new();
-        neighbours(&lists, &states, i).candidate_quads(&pad, |b, dr, r2| {
+        neighbours(&lists, &states, i).candidate_groups(&pad, |b, dr, r2| {
             let (x, y, r2) = (dr.component(0).lanes(), dr.component(1).lanes(), r2.lanes());
-            seen.extend([0, 1, 2, 3].map(|k| (b[k], DVec2::new(x[k], y[k]), r2[k])));
+            seen.extend((0..GROUP).map(|k| (b[k], DVec2::new(x[k], y[k]), r2[k])));
         });
         let candidates = lists.of(i);
-        assert_eq!(seen.len(), candidates.len().next_multiple_of(4));
+        assert_eq!(seen.len(), candidates.len().next_multiple_of(GROUP));
         for (&(b, dr, r2), &j) in seen.iter().zip(candidates) {
             let expected = &states[j as usize];
             assert!(std::ptr::eq(b, expected), "particle {i}: candidate order");
@@ -109,7 +109,7 @@ fn candidate_quads_yield_every_candidate_in_order_and_pad_the_last_group() {
         // the last group: after an odd count the pad two at a time puts there (at h), then pads
         // beyond the support (2·support·h, support 2)
         let n = candidates.len();
-        tails[n % 4] += 1;
+        tails[n % GROUP] += 1;
         for (k, &(b, dr, r2)) in seen.iter().enumerate().skip(n) {
             assert!(std::ptr::eq(b, &pad), "particle {i}: lane {k} is the pad");
             let x = if k == n && n % 2 == 1 { a.h } else { 4.0 * a.h };
@@ -127,7 +127,7 @@ fn candidate_quads_yield_every_candidate_in_order_and_pad_the_last_group() {
 }
 
 #[test]
-fn sums_over_quads_kept_on_two_lanes_are_those_two_at_a_time_bit_for_bit() {
+fn sums_over_groups_kept_on_two_lanes_are_those_two_at_a_time_bit_for_bit() {
     // masses that make every sum's rounding depend on its order, and terms of both signs (the
     // x component of r_ab, as in a kernel gradient)
     let (mut states, lists) = scattered(0.04, 0.5);
@@ -141,8 +141,8 @@ fn sums_over_quads_kept_on_two_lanes_are_those_two_at_a_time_bit_for_bit() {
     for (i, a) in states.iter().enumerate() {
         let pad = a.weightless();
         let (mut sum, mut diff) = (F64x2::splat(0.0), F64x2::splat(0.0));
-        neighbours(&lists, &states, i).candidate_quads(&pad, |b, dr, r2| {
-            let mass = F64x4::from_fn(|k| b[k].mass);
+        neighbours(&lists, &states, i).candidate_groups(&pad, |b, dr, r2| {
+            let mass = Group::from_fn(|k| b[k].mass);
             let t = dr.component(0) * mass * Wendland::k(r2.sqrt() * (1.0 / a.h));
             sum += t;
             diff -= t;

@@ -8,15 +8,18 @@
 //! A particle that takes no part in the SPH sums (not `sph` or `sphBoundary`) is put at infinity,
 //! so the neighbour test |r_ab| < support·h never accepts it and the sums need no kind check.
 //!
-//! The same structs hold four neighbours side by side ([`Lanes`]) for the sums that run four
-//! pairs per instruction; a neighbour list whose length is not a multiple of four is completed
-//! by weightless copies of the particle itself, whose every contribution is exactly zero.
+//! The same structs hold a group of neighbours side by side ([`Lanes`]) for the sums that run
+//! four or eight pairs per instruction ([`crate::lanes::Group`]), gathered from the packed
+//! states by a transpose where the lanes have one; a neighbour list whose length is not a
+//! multiple of the group is completed by weightless copies of the particle itself, whose every
+//! contribution is exactly zero.
 
 use crate::lanes::{Lanes, PairVector, Wide};
 use crate::neighbours::Located;
 use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
 use crate::sph::pressure::own_factor;
 use crate::vector::Vector;
+use std::mem::{offset_of, size_of};
 
 /// The position of a particle in a packed array: its own, or infinity when it is not in the sums.
 #[inline(always)]
@@ -124,17 +127,68 @@ impl<V: Vector> EndState<V> {
     }
 }
 
+/// States side by side, one per lane, read as columns of f64 (`T` is one of this module's
+/// states, `repr(C)` structs of f64 only): the first eight f64 of each, where a state holds at
+/// least eight (2D and 3D), from one transpose ([`Wide::columns8`]: eight loads and 24 shuffles
+/// with AVX-512), the others element by element.
+struct Columns<'s, T, R: Wide, const N: usize> {
+    states: [&'s T; N],
+    head: [R; 8],
+}
+
+impl<'s, T, R: Wide, const N: usize> Columns<'s, T, R, N> {
+    const HEAD: bool = size_of::<T>() >= 8 * size_of::<f64>();
+
+    #[inline(always)]
+    fn of(states: [&'s T; N]) -> Self {
+        let head = if Self::HEAD {
+            // SAFETY: T is a repr(C) struct of f64 only, of at least eight (HEAD)
+            R::columns8(states.map(|s| unsafe { &*(s as *const T).cast::<[f64; 8]>() }))
+        } else {
+            [R::default(); 8]
+        };
+        Columns { states, head }
+    }
+
+    /// The f64 at byte offset `at` of every state.
+    #[inline(always)]
+    fn at(&self, at: usize) -> R {
+        let i = at / size_of::<f64>();
+        if Self::HEAD && i < 8 {
+            self.head[i]
+        } else {
+            assert!(at + size_of::<f64>() <= size_of::<T>());
+            // SAFETY: T is a repr(C) struct of f64 only, and `at` is inside it (asserted)
+            R::from_fn(|k| unsafe { *(self.states[k] as *const T).cast::<f64>().add(i) })
+        }
+    }
+
+    /// The vector (`NDIM` f64, component d at `at` + 8d) at byte offset `at` of every state.
+    #[inline(always)]
+    fn vector<V: Vector>(&self, at: usize) -> Lanes<V, R> {
+        let c = std::array::from_fn(|d| {
+            if d < V::NDIM {
+                self.at(at + d * size_of::<f64>())
+            } else {
+                R::default()
+            }
+        });
+        Lanes::from_components(c)
+    }
+}
+
 impl<V: Vector, R: Wide> ForceState<Lanes<V, R>> {
     /// The states `s` side by side, one per lane (position left out: the sums use r_ab).
     #[inline(always)]
     pub fn gather<const N: usize>(s: [&ForceState<V>; N]) -> Self {
+        let c = Columns::<_, R, N>::of(s);
         ForceState {
             r: Lanes::default(),
-            vhat: Lanes::gather(s.map(|s| s.vhat)),
-            h: R::from_fn(|k| s[k].h),
-            mass: R::from_fn(|k| s[k].mass),
-            dens: R::from_fn(|k| s[k].dens),
-            pressure: R::from_fn(|k| s[k].pressure),
+            vhat: c.vector(offset_of!(ForceState<V>, vhat)),
+            h: c.at(offset_of!(ForceState<V>, h)),
+            mass: c.at(offset_of!(ForceState<V>, mass)),
+            dens: c.at(offset_of!(ForceState<V>, dens)),
+            pressure: c.at(offset_of!(ForceState<V>, pressure)),
         }
     }
 }
@@ -143,14 +197,15 @@ impl<V: Vector, R: Wide> EndState<Lanes<V, R>> {
     /// The states `s` side by side, one per lane (position left out: the sums use r_ab).
     #[inline(always)]
     pub fn gather<const N: usize>(s: [&EndState<V>; N]) -> Self {
+        let c = Columns::<_, R, N>::of(s);
         EndState {
             r: Lanes::default(),
-            vhat: Lanes::gather(s.map(|s| s.vhat)),
-            v: Lanes::gather(s.map(|s| s.v)),
-            h: R::from_fn(|k| s[k].h),
-            mass: R::from_fn(|k| s[k].mass),
-            vol: R::from_fn(|k| s[k].vol),
-            dens: R::from_fn(|k| s[k].dens),
+            vhat: c.vector(offset_of!(EndState<V>, vhat)),
+            v: c.vector(offset_of!(EndState<V>, v)),
+            h: c.at(offset_of!(EndState<V>, h)),
+            mass: c.at(offset_of!(EndState<V>, mass)),
+            vol: c.at(offset_of!(EndState<V>, vol)),
+            dens: c.at(offset_of!(EndState<V>, dens)),
         }
     }
 }
@@ -164,6 +219,11 @@ impl<V: Vector> Located<V> for ForceState<V> {
     fn smoothing_length(&self) -> f64 {
         self.h
     }
+    /// From the transpose of [`Columns`].
+    #[inline(always)]
+    fn positions<R: Wide, const N: usize>(group: [&Self; N]) -> Lanes<V, R> {
+        Columns::<_, R, N>::of(group).vector(offset_of!(ForceState<V>, r))
+    }
 }
 
 impl<V: Vector> Located<V> for EndState<V> {
@@ -174,5 +234,10 @@ impl<V: Vector> Located<V> for EndState<V> {
     #[inline(always)]
     fn smoothing_length(&self) -> f64 {
         self.h
+    }
+    /// From the transpose of [`Columns`].
+    #[inline(always)]
+    fn positions<R: Wide, const N: usize>(group: [&Self; N]) -> Lanes<V, R> {
+        Columns::<_, R, N>::of(group).vector(offset_of!(EndState<V>, r))
     }
 }
