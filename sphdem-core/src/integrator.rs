@@ -34,7 +34,7 @@ use crate::globals::Globals;
 use crate::halo::Halo;
 use crate::hooks::CustomSim;
 use crate::kernel::{KernelShape, KernelValue, Normalised, ScaledKernel};
-use crate::lanes::{F64x2, Group, Lanes, Real, Wide, GROUP};
+use crate::lanes::{Group, Lanes, Real, Wide, GROUP};
 use crate::neighbours::{equal_smoothing_lengths, Located, NearLists};
 use crate::params::Params;
 use crate::particle::{if_sph_or_sph_boundary, Kind, Particle};
@@ -567,7 +567,7 @@ impl<S: Scheme> Simulation<S> {
                 let k = ScaledKernel::new::<S::Kernel, S::V>(a.h);
                 let ka = k.splat::<Group>();
                 let pad = a.weightless();
-                let mut sum = F64x2::splat(0.0);
+                let mut sum = Group::splat(0.0);
                 neighbours.candidate_groups(&pad, |b, _, r2| {
                     let m_b = Group::from_fn(|k| b[k].mass);
                     sum += omega_term::<S::Kernel, S::V, _>(&ka, r2.sqrt(), m_b);
@@ -625,7 +625,10 @@ impl<S: Scheme> Simulation<S> {
                     a.weightless(),
                 );
                 let reach2_a = support2 * a4.h * a4.h;
-                let (mut fp, mut fv) = (Lanes::<S::V>::default(), Lanes::<S::V>::default());
+                let (mut fp, mut fv) = (
+                    Lanes::<S::V, Group>::default(),
+                    Lanes::<S::V, Group>::default(),
+                );
                 let (mut vsig, mut hbar) = (Group::splat(0.0), Group::splat(a.h));
                 neighbours.candidate_groups(&pad, |group, dr, r2| {
                     let b = ForceState::<Lanes<S::V, Group>>::gather(group);
@@ -725,10 +728,10 @@ impl<S: Scheme> Simulation<S> {
                 EndState::<Lanes<S::V, Group>>::gather([a; GROUP]),
                 a.weightless(),
             );
-            let mut dddt = F64x2::splat(0.0);
+            let mut dddt = Group::splat(0.0);
             // with VAR_H: the diffusion apart from the continuity sum, which Ω divides; Σ m ∂W/∂h
-            let (mut diffusion, mut omega_sum) = (F64x2::splat(0.0), F64x2::splat(0.0));
-            let mut shift = ShiftSums::<Lanes<S::V>>::default();
+            let (mut diffusion, mut omega_sum) = (Group::splat(0.0), Group::splat(0.0));
+            let mut shift = ShiftSums::<Lanes<S::V, Group>>::default();
             neighbours.candidate_groups(&pad, |group, dr, r2| {
                 let b = EndState::<Lanes<S::V, Group>>::gather(group);
                 let r = r2.sqrt();
@@ -791,7 +794,7 @@ impl<S: Scheme> Simulation<S> {
                     EndState::<Lanes<S::V, Group>>::gather([a; GROUP]),
                     a.weightless(),
                 );
-                let mut m = CorrectionSums::<Lanes<S::V>>::default();
+                let mut m = CorrectionSums::<Lanes<S::V, Group>>::default();
                 neighbours.candidate_groups(&pad, |group, dr, r2| {
                     let b = EndState::<Lanes<S::V, Group>>::gather(group);
                     let (pr, [f_a, _]) =

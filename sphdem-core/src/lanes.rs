@@ -8,12 +8,13 @@
 //! (built only where the build targets AVX-512 F and DQ) one 512-bit register. The pair sums
 //! take their candidates a [`Group`] at a time: eight lanes with AVX-512, four elsewhere.
 //!
-//! The pair sums take the candidates of a near list a group at a time but add them on two
-//! lanes: lanes 0 and 1 of each term, then lanes 2 and 3, and so on (`F64x2 += Group`), so lane
-//! 0 sums the even-numbered candidates and lane 1 the odd ones, in list order, and the two lanes
-//! are added at the end. That order depends on the neighbour lists only, so the sums are the
-//! same on any number of threads and ranks and on any CPU (with or without AVX or AVX-512), and
-//! the same, bit for bit, as those of the two-lane sums before the wider ones.
+//! The SPH pair sums take the candidates of a near list a group at a time and keep their sums
+//! on the group's lanes, lane k summing candidates k, k + [`GROUP`], … in list order, the lanes
+//! added at the end ([`Wide::sum`]); the cross-species sums (porosity, interpolation) take four
+//! at a time and add them on two lanes, lanes 0 and 1 of each term, then 2 and 3 (`F64x2 +=
+//! F64x4`). Either order depends on the neighbour lists only, so the sums are the same on any
+//! number of threads and ranks. (The SPH sums of a build for AVX-512, eight lanes, and of one
+//! without, four, differ in their last bits.)
 
 use crate::vector::Vector;
 use std::fmt::Debug;
@@ -745,7 +746,7 @@ pub use octo::F64x8;
     target_feature = "avx512dq"
 ))]
 mod octo {
-    use super::{F64x2, F64x4, Real, Wide};
+    use super::{F64x4, Real, Wide};
     use std::arch::x86_64::*;
     use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
@@ -988,27 +989,6 @@ mod octo {
         }
     }
 
-    /// A sum over eight lanes kept on two: lanes 0 and 1 of the terms are added first, then 2
-    /// and 3, 4 and 5, 6 and 7, so that candidates taken eight at a time reach each of the two
-    /// lanes in the order two (or four) at a time gives, bit for bit.
-    impl AddAssign<F64x8> for F64x2 {
-        #[inline(always)]
-        fn add_assign(&mut self, o: F64x8) {
-            let [lo, hi] = o.halves();
-            *self += lo;
-            *self += hi;
-        }
-    }
-    /// As the sum ([`F64x2`]'s `AddAssign<F64x8>`).
-    impl SubAssign<F64x8> for F64x2 {
-        #[inline(always)]
-        fn sub_assign(&mut self, o: F64x8) {
-            let [lo, hi] = o.halves();
-            *self -= lo;
-            *self -= hi;
-        }
-    }
-
     #[cfg(test)]
     mod tests {
         use super::*;
@@ -1068,13 +1048,9 @@ mod octo {
         }
 
         #[test]
-        fn eight_lanes_summed_on_two_add_them_two_by_two_in_order() {
+        fn eight_lanes_add_as_a_tree_of_their_halves() {
             let x = [1e16, 1.0, -1e16, 3.0, 0.5, -1e16, 2.0, 1e16];
             let eight = F64x8::from_fn(|k| x[k]);
-            let mut two = F64x2::new(0.5, 0.25);
-            two += eight;
-            let lane = |s: f64, o: usize| (((s + x[o]) + x[o + 2]) + x[o + 4]) + x[o + 6];
-            assert_eq!(two.lanes(), [lane(0.5, 0), lane(0.25, 1)]);
             assert_eq!(
                 eight.halves().map(|h| h.lanes()),
                 [[x[0], x[1], x[2], x[3]], [x[4], x[5], x[6], x[7]]]
@@ -1089,7 +1065,7 @@ mod octo {
 }
 
 /// What the pair terms need of a vector whose components are [`Real`]: a spatial [`Vector`]
-/// (components f64) or [`Lanes`] (components [`F64x2`] or [`F64x4`]).
+/// (components f64) or [`Lanes`] (components [`F64x2`], [`F64x4`] or `F64x8`).
 pub trait PairVector:
     Copy
     + Debug
@@ -1225,35 +1201,24 @@ impl<V: Vector, R: Wide> AddAssign for Lanes<V, R> {
         *self = *self + o;
     }
 }
-/// Four or eight lanes `$wide` summed on two ([`F64x2`]'s `AddAssign<F64x4>`,
-/// `AddAssign<F64x8>`), component by component; and the same for the difference.
-macro_rules! lanes_summed_on_two {
-    ($wide:ty) => {
-        impl<V: Vector> AddAssign<Lanes<V, $wide>> for Lanes<V> {
-            #[inline(always)]
-            fn add_assign(&mut self, o: Lanes<V, $wide>) {
-                for d in 0..V::NDIM {
-                    self.c[d] += o.c[d];
-                }
-            }
+/// Four lanes summed on two ([`F64x2`]'s `AddAssign<F64x4>`), component by component.
+impl<V: Vector> AddAssign<Lanes<V, F64x4>> for Lanes<V> {
+    #[inline(always)]
+    fn add_assign(&mut self, o: Lanes<V, F64x4>) {
+        for d in 0..V::NDIM {
+            self.c[d] += o.c[d];
         }
-        impl<V: Vector> SubAssign<Lanes<V, $wide>> for Lanes<V> {
-            #[inline(always)]
-            fn sub_assign(&mut self, o: Lanes<V, $wide>) {
-                for d in 0..V::NDIM {
-                    self.c[d] -= o.c[d];
-                }
-            }
-        }
-    };
+    }
 }
-lanes_summed_on_two!(F64x4);
-#[cfg(all(
-    target_arch = "x86_64",
-    target_feature = "avx512f",
-    target_feature = "avx512dq"
-))]
-lanes_summed_on_two!(F64x8);
+/// As the sum.
+impl<V: Vector> SubAssign<Lanes<V, F64x4>> for Lanes<V> {
+    #[inline(always)]
+    fn sub_assign(&mut self, o: Lanes<V, F64x4>) {
+        for d in 0..V::NDIM {
+            self.c[d] -= o.c[d];
+        }
+    }
+}
 impl<V: Vector, R: Wide> SubAssign for Lanes<V, R> {
     #[inline(always)]
     fn sub_assign(&mut self, o: Self) {

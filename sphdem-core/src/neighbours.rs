@@ -560,14 +560,13 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     /// sums of terms proportional to ∇W, which vanishes there. No test, so no branch and no
     /// misprediction in the pair loops.
     ///
-    /// The sums are kept on two lanes (`F64x2 += Group` adds lanes 0 and 1, then 2 and 3, …), so
-    /// candidates 0, 2, 4, … reach lane 0 and 1, 3, 5, … lane 1, one after the other, and a
-    /// last group of n < [`GROUP`] candidates is (c, …, pad, ·, …) for odd n, (c, …, c′, ·, …)
-    /// for even n: the sums are those of two at a time, an odd count completed by `pad` at r_ab
-    /// = (h_a, 0, 0) (a weightless copy of the particle say, whose terms are zeros), bit for
-    /// bit, whatever the group's width. `·` is `pad` beyond the support, at r_ab =
-    /// (2·support·h_a, 0, 0): its terms are exact zeros too (added to a sum that starts at +0,
-    /// they change no bit), and no test over the neighbours (|r_ab| < support·h) accepts it.
+    /// The sums are kept on the group's lanes, lane k summing candidates k, k + [`GROUP`], …
+    /// in list order, and the lanes are added at the end ([`Wide::sum`]): an order that depends
+    /// on the lists only, so the sums are the same on any number of threads and ranks. A last
+    /// group of n < [`GROUP`] candidates is completed by `pad` (a weightless copy of the
+    /// particle say) beyond the support, at r_ab = (2·support·h_a, 0, 0): its terms are exact
+    /// zeros (added to a sum that starts at +0, they change no bit), and no test over the
+    /// neighbours (|r_ab| < support·h) accepts it.
     #[inline(always)]
     pub fn candidate_groups<'b>(
         self,
@@ -576,33 +575,33 @@ impl<'a, P: Located<V>, V: Vector> Neighbours<'a, P, V> {
     ) where
         'a: 'b,
     {
-        let odd = V::from_slice(&[self.h, 0.0, 0.0]);
         let beyond = V::from_slice(&[2.0 * self.support2.sqrt() * self.h, 0.0, 0.0]);
         // (inlined: an outlined group would keep the caller's sums in memory)
-        #[rustfmt::skip]
-        in_groups(self.candidates.as_slice(), #[inline(always)] |j: [&u32; GROUP], count| {
-            let b: [&P; GROUP] = std::array::from_fn(|k| {
-                if k < count {
-                    self.candidate(*j[k])
-                } else {
-                    pad
-                }
-            });
-            let dr = if count == GROUP {
-                Lanes::splat(self.r) - P::positions(b)
-            } else {
-                Lanes::gather::<GROUP>(std::array::from_fn(|k| {
+        in_groups(
+            self.candidates.as_slice(),
+            #[inline(always)]
+            |j: [&u32; GROUP], count| {
+                let b: [&P; GROUP] = std::array::from_fn(|k| {
                     if k < count {
-                        self.r - b[k].position()
-                    } else if k == count && k % 2 == 1 {
-                        odd
+                        self.candidate(*j[k])
                     } else {
-                        beyond
+                        pad
                     }
-                }))
-            };
-            f(b, dr, dr.dot(dr));
-        });
+                });
+                let dr = if count == GROUP {
+                    Lanes::splat(self.r) - P::positions(b)
+                } else {
+                    Lanes::gather::<GROUP>(std::array::from_fn(|k| {
+                        if k < count {
+                            self.r - b[k].position()
+                        } else {
+                            beyond
+                        }
+                    }))
+                };
+                f(b, dr, dr.dot(dr));
+            },
+        );
     }
 }
 

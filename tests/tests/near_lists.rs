@@ -4,7 +4,7 @@
 
 use glam::DVec2;
 use sphdem_core::kernel::{KernelShape, Wendland};
-use sphdem_core::lanes::{F64x2, Group, PairVector, Real, Wide, GROUP};
+use sphdem_core::lanes::{Group, PairVector, Real, Wide, GROUP};
 use sphdem_core::neighbours::{
     equal_smoothing_lengths, still_near, CellGrid, NearLists, Neighbours, VerletLists, NEAR_SKIN,
 };
@@ -106,13 +106,12 @@ fn candidate_groups_yield_every_candidate_in_order_and_pad_the_last_group() {
                 (a.r - expected.r, (a.r - expected.r).length_squared())
             );
         }
-        // the last group: after an odd count the pad two at a time puts there (at h), then pads
-        // beyond the support (2·support·h, support 2)
+        // the last group: pads beyond the support (2·support·h, support 2)
         let n = candidates.len();
         tails[n % GROUP] += 1;
         for (k, &(b, dr, r2)) in seen.iter().enumerate().skip(n) {
             assert!(std::ptr::eq(b, &pad), "particle {i}: lane {k} is the pad");
-            let x = if k == n && n % 2 == 1 { a.h } else { 4.0 * a.h };
+            let x = 4.0 * a.h;
             assert_eq!(
                 (dr, r2),
                 (DVec2::new(x, 0.0), x * x),
@@ -127,7 +126,7 @@ fn candidate_groups_yield_every_candidate_in_order_and_pad_the_last_group() {
 }
 
 #[test]
-fn sums_over_groups_kept_on_two_lanes_are_those_two_at_a_time_bit_for_bit() {
+fn sums_over_groups_keep_candidate_k_on_lane_k_mod_group_and_add_the_lanes_at_the_end() {
     // masses that make every sum's rounding depend on its order, and terms of both signs (the
     // x component of r_ab, as in a kernel gradient)
     let (mut states, lists) = scattered(0.04, 0.5);
@@ -140,41 +139,30 @@ fn sums_over_groups_kept_on_two_lanes_are_those_two_at_a_time_bit_for_bit() {
     };
     for (i, a) in states.iter().enumerate() {
         let pad = a.weightless();
-        let (mut sum, mut diff) = (F64x2::splat(0.0), F64x2::splat(0.0));
+        let (mut sum, mut diff) = (Group::splat(0.0), Group::splat(0.0));
         neighbours(&lists, &states, i).candidate_groups(&pad, |b, dr, r2| {
             let mass = Group::from_fn(|k| b[k].mass);
             let t = dr.component(0) * mass * Wendland::k(r2.sqrt() * (1.0 / a.h));
             sum += t;
             diff -= t;
         });
-        // two at a time: candidates 0, 2, 4, … on lane 0 and 1, 3, 5, … on lane 1, an odd
-        // count completed by the pad at h
-        let (mut lanes, mut lanes_diff) = ([0.0f64; 2], [0.0f64; 2]);
-        let mut add = |k: usize, t: f64| {
-            lanes[k % 2] += t;
-            lanes_diff[k % 2] -= t;
-        };
-        let candidates = lists.of(i);
-        for (k, &j) in candidates.iter().enumerate() {
+        // one candidate at a time: candidate j on lane j mod GROUP, in list order
+        let (mut lanes, mut lanes_diff) = ([0.0f64; GROUP], [0.0f64; GROUP]);
+        for (k, &j) in lists.of(i).iter().enumerate() {
             let b = &states[j as usize];
-            add(k, term(b, a.r - b.r, a.h));
+            lanes[k % GROUP] += term(b, a.r - b.r, a.h);
+            lanes_diff[k % GROUP] -= term(b, a.r - b.r, a.h);
         }
-        if candidates.len() % 2 == 1 {
-            add(1, term(&pad, DVec2::new(a.h, 0.0), a.h));
-        }
-        let (got, got_diff) = (sum.lanes(), diff.lanes());
-        for k in 0..2 {
-            assert_eq!(
-                got[k].to_bits(),
-                lanes[k].to_bits(),
-                "particle {i}, lane {k}"
-            );
-            assert_eq!(
-                got_diff[k].to_bits(),
-                lanes_diff[k].to_bits(),
-                "particle {i}, lane {k}"
-            );
-        }
+        let (want, want_diff) = (
+            Group::from_fn(|k| lanes[k]),
+            Group::from_fn(|k| lanes_diff[k]),
+        );
+        assert_eq!(sum.sum().to_bits(), want.sum().to_bits(), "particle {i}");
+        assert_eq!(
+            diff.sum().to_bits(),
+            want_diff.sum().to_bits(),
+            "particle {i}"
+        );
     }
 }
 

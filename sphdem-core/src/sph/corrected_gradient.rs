@@ -52,8 +52,8 @@ impl<W: PairVector> CorrectionSums<W> {
     }
 }
 
-impl<V: crate::vector::Vector> CorrectionSums<crate::lanes::Lanes<V>> {
-    /// The sums of the two lanes added.
+impl<V: crate::vector::Vector, R: crate::lanes::Wide> CorrectionSums<crate::lanes::Lanes<V, R>> {
+    /// The sums of the lanes added ([`crate::lanes::Wide::sum`]).
     pub fn sum(&self) -> CorrectionSums<V> {
         let mut m = [[0.0; 3]; 3];
         for (row, lanes) in m.iter_mut().zip(&self.m) {

@@ -81,7 +81,9 @@ impl<V: Vector> ForceState<V> {
     }
 }
 
-/// A neighbour as the end-of-step sum (continuity, shifting gradients) sees it (80 bytes in 2D).
+/// A neighbour as the end-of-step sum (continuity, shifting gradients) sees it (80 bytes in 2D;
+/// h last, as the sums with one h do not read it, so that in 2D the first eight f64, one
+/// transpose of [`Columns`], hold all but ρ of what they read).
 #[derive(Copy, Clone, Debug, Default)]
 #[repr(C)]
 pub struct EndState<V: PairVector> {
@@ -91,14 +93,14 @@ pub struct EndState<V: PairVector> {
     pub vhat: V,
     /// Velocity v.
     pub v: V,
-    /// Smoothing length h.
-    pub h: V::R,
     /// Mass m.
     pub mass: V::R,
     /// Volume m/ρ.
     pub vol: V::R,
     /// Density ρ.
     pub dens: V::R,
+    /// Smoothing length h.
+    pub h: V::R,
 }
 
 impl<V: Vector> EndState<V> {

@@ -13,12 +13,12 @@
 //! re-samples the fields instead of moving fluid.
 
 use super::Pair;
-use crate::lanes::{Lanes, PairVector};
+use crate::lanes::{Lanes, PairVector, Wide};
 use crate::vector::Vector;
 use std::ops::{AddAssign, SubAssign};
 
 /// The sums one particle needs: ∇C, ∇ρ and the gradient of each velocity component (summed
-/// over one pair at a time, or on two lanes).
+/// over one pair at a time, or on several lanes).
 #[derive(Copy, Clone, Debug, Default)]
 pub struct ShiftSums<V: PairVector> {
     /// ∇C_a = Σ_b V_b ∇W_ab.
@@ -47,8 +47,8 @@ impl<V: PairVector> ShiftSums<V> {
     }
 }
 
-impl<V: Vector> ShiftSums<Lanes<V>> {
-    /// The sums of the two lanes added.
+impl<V: Vector, R: Wide> ShiftSums<Lanes<V, R>> {
+    /// The sums of the lanes added ([`Wide::sum`]).
     #[inline(always)]
     pub fn sum(&self) -> ShiftSums<V> {
         ShiftSums {
