@@ -712,6 +712,26 @@ mod quad_pairs {
     }
 }
 
+/// `$agrees(lane, alone)` for every operation of [`Real`]: the operation on lanes against the
+/// same operation on f64 (the lane tests of each width).
+#[cfg(test)]
+macro_rules! every_real_operation {
+    ($agrees:ident) => {
+        $agrees(|x, y| x + y, |x, y| x + y);
+        $agrees(|x, y| x - y, |x, y| x - y);
+        $agrees(|x, y| x * y, |x, y| x * y);
+        $agrees(|x, y| x / y, |x, y| x / y);
+        $agrees(|x, _| -x, |x, _| -x);
+        $agrees(|x, _| x.sqrt(), |x, _| x.sqrt());
+        $agrees(|x, _| x.abs(), |x, _| x.abs());
+        $agrees(|x, y| x.larger(y), |x, y| x.larger(y));
+        $agrees(|x, y| x.smaller(y), |x, y| x.smaller(y));
+        $agrees(|x, y| x.select_le(1.5, x, y), |x, y| x.select_le(1.5, x, y));
+        $agrees(|x, y| x.select_lt(1.5, x, y), |x, y| x.select_lt(1.5, x, y));
+        $agrees(|x, _| x.map(f64::cos), |x, _| x.cos());
+    };
+}
+
 /// The lanes of the pair sums' groups: eight ([`F64x8`], one AVX-512 register) where the build
 /// targets AVX-512 (F and DQ), four ([`F64x4`]) elsewhere. The sums keep them on two lanes
 /// (`F64x2 += Group`), so the results are the same, bit for bit, whichever it is.
@@ -820,22 +840,12 @@ mod octo {
             unsafe {
                 let r = rows.map(|r| _mm512_loadu_pd(r.as_ptr()));
                 // rows 2i and 2i + 1 interleaved: the even elements of both, then the odd ones
-                let (t0, t1) = (
-                    _mm512_unpacklo_pd(r[0], r[1]),
-                    _mm512_unpackhi_pd(r[0], r[1]),
-                );
-                let (t2, t3) = (
-                    _mm512_unpacklo_pd(r[2], r[3]),
-                    _mm512_unpackhi_pd(r[2], r[3]),
-                );
-                let (t4, t5) = (
-                    _mm512_unpacklo_pd(r[4], r[5]),
-                    _mm512_unpackhi_pd(r[4], r[5]),
-                );
-                let (t6, t7) = (
-                    _mm512_unpacklo_pd(r[6], r[7]),
-                    _mm512_unpackhi_pd(r[6], r[7]),
-                );
+                let [(t0, t1), (t2, t3), (t4, t5), (t6, t7)] = [0, 2, 4, 6].map(|i| {
+                    (
+                        _mm512_unpacklo_pd(r[i], r[i + 1]),
+                        _mm512_unpackhi_pd(r[i], r[i + 1]),
+                    )
+                });
                 // 128-bit blocks 0 and 2 (or 1 and 3) of x, then those of y
                 const EVEN: i32 = 0b10_00_10_00;
                 const ODD: i32 = 0b11_01_11_01;
@@ -1016,19 +1026,8 @@ mod octo {
 
         #[test]
         fn every_lane_operation_on_eight_lanes_is_the_scalar_one_lane_by_lane() {
-            agrees8(|x, y| x + y, |x, y| x + y);
-            agrees8(|x, y| x - y, |x, y| x - y);
-            agrees8(|x, y| x * y, |x, y| x * y);
-            agrees8(|x, y| x / y, |x, y| x / y);
-            agrees8(|x, _| -x, |x, _| -x);
-            agrees8(|x, _| x.sqrt(), |x, _| x.sqrt());
-            agrees8(|x, _| x.abs(), |x, _| x.abs());
-            agrees8(|x, y| x.larger(y), |x, y| x.larger(y));
-            agrees8(|x, y| x.smaller(y), |x, y| x.smaller(y));
-            agrees8(|x, y| x.select_le(1.5, x, y), |x, y| x.select_le(1.5, x, y));
-            agrees8(|x, y| x.select_lt(1.5, x, y), |x, y| x.select_lt(1.5, x, y));
+            every_real_operation!(agrees8);
             agrees8(|x, y| x.select_below(y, x, y), |x, y| x.select_lt(y, x, y));
-            agrees8(|x, _| x.map(f64::cos), |x, _| x.cos());
         }
 
         #[test]
@@ -1275,18 +1274,7 @@ mod tests {
 
     #[test]
     fn every_lane_operation_is_the_scalar_one_lane_by_lane() {
-        agrees(|x, y| x + y, |x, y| x + y);
-        agrees(|x, y| x - y, |x, y| x - y);
-        agrees(|x, y| x * y, |x, y| x * y);
-        agrees(|x, y| x / y, |x, y| x / y);
-        agrees(|x, _| -x, |x, _| -x);
-        agrees(|x, _| x.sqrt(), |x, _| x.sqrt());
-        agrees(|x, _| x.abs(), |x, _| x.abs());
-        agrees(|x, y| x.larger(y), |x, y| x.larger(y));
-        agrees(|x, y| x.smaller(y), |x, y| x.smaller(y));
-        agrees(|x, y| x.select_le(1.5, x, y), |x, y| x.select_le(1.5, x, y));
-        agrees(|x, y| x.select_lt(1.5, x, y), |x, y| x.select_lt(1.5, x, y));
-        agrees(|x, _| x.map(f64::cos), |x, _| x.cos());
+        every_real_operation!(agrees);
     }
 
     #[test]
