@@ -243,3 +243,84 @@ impl<V: Vector> Located<V> for EndState<V> {
         Columns::<_, R, N>::of(group).vector(offset_of!(EndState<V>, r))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lanes::{Group, PairVector, GROUP};
+    use crate::vector::Vec1;
+    use glam::{DVec2, DVec3};
+
+    /// f64 number `i` of state `k`: every value distinct.
+    fn value(k: usize, i: usize) -> f64 {
+        100.0 * k as f64 + i as f64 + 0.25
+    }
+
+    fn vector<V: Vector>(k: usize, i: usize) -> V {
+        V::from_slice(&[value(k, i), value(k, i + 1), value(k, i + 2)])
+    }
+
+    /// The lanes of `got` are the `want` of each state.
+    fn same<V: Vector>(got: Lanes<V, Group>, want: impl Fn(usize) -> V) {
+        for d in 0..V::NDIM {
+            let lanes: [f64; GROUP] = std::array::from_fn(|k| got.component(d).lanes()[k]);
+            assert_eq!(
+                lanes,
+                std::array::from_fn(|k| want(k).get(d)),
+                "component {d}"
+            );
+        }
+    }
+
+    /// The states gathered from the transpose (2D, 3D) or element by element (1D) hold, lane
+    /// by lane, each state's fields: the layout `Columns` reads is that of the structs.
+    fn gathers_every_field<V: Vector>() {
+        let force: [ForceState<V>; GROUP] = std::array::from_fn(|k| ForceState {
+            r: vector(k, 0),
+            vhat: vector(k, 3),
+            h: value(k, 6),
+            mass: value(k, 7),
+            dens: value(k, 8),
+            pressure: value(k, 9),
+        });
+        let g = ForceState::<Lanes<V, Group>>::gather(force.each_ref());
+        same(g.vhat, |k| force[k].vhat);
+        same(ForceState::positions(force.each_ref()), |k| force[k].r);
+        let scalars = [(g.h, 6), (g.mass, 7), (g.dens, 8), (g.pressure, 9)];
+        for (lanes, i) in scalars {
+            assert_eq!(
+                lanes.lanes(),
+                std::array::from_fn(|k| value(k, i)),
+                "field {i}"
+            );
+        }
+        let end: [EndState<V>; GROUP] = std::array::from_fn(|k| EndState {
+            r: vector(k, 0),
+            vhat: vector(k, 3),
+            v: vector(k, 6),
+            mass: value(k, 9),
+            vol: value(k, 10),
+            dens: value(k, 11),
+            h: value(k, 12),
+        });
+        let g = EndState::<Lanes<V, Group>>::gather(end.each_ref());
+        same(g.vhat, |k| end[k].vhat);
+        same(g.v, |k| end[k].v);
+        same(EndState::positions(end.each_ref()), |k| end[k].r);
+        let scalars = [(g.mass, 9), (g.vol, 10), (g.dens, 11), (g.h, 12)];
+        for (lanes, i) in scalars {
+            assert_eq!(
+                lanes.lanes(),
+                std::array::from_fn(|k| value(k, i)),
+                "field {i}"
+            );
+        }
+    }
+
+    #[test]
+    fn gathered_states_hold_each_states_fields_in_1d_2d_and_3d() {
+        gathers_every_field::<Vec1>();
+        gathers_every_field::<DVec2>();
+        gathers_every_field::<DVec3>();
+    }
+}
