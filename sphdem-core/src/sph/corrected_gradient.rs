@@ -26,7 +26,6 @@
 //! viscous sums have.
 
 use crate::lanes::{PairVector, Real};
-use std::ops::SubAssign;
 
 /// The sums of one particle's correction matrix, M = −Σ_b V_b ∇_a W_ab ⊗ r_ab, for one pair or
 /// several side by side.
@@ -36,16 +35,13 @@ pub struct CorrectionSums<W: PairVector> {
 }
 
 impl<W: PairVector> CorrectionSums<W> {
-    /// Add neighbour b (or several side by side, [`crate::lanes::F64x2`]'s
-    /// `SubAssign<F64x4>`) with r_ab = `dr`, ∇_a W_ab = `grad_w` and volume `vol`.
+    /// Add neighbour b (or several side by side, [`crate::lanes::Lanes`]) with r_ab = `dr`,
+    /// ∇_a W_ab = `grad_w` and volume `vol`.
     #[inline(always)]
-    pub fn add<T: PairVector>(&mut self, dr: T, grad_w: T, vol: T::R)
-    where
-        W::R: SubAssign<T::R>,
-    {
-        for i in 0..T::NDIM {
+    pub fn add(&mut self, dr: W, grad_w: W, vol: W::R) {
+        for i in 0..W::NDIM {
             let g = grad_w.component(i) * vol;
-            for j in 0..T::NDIM {
+            for j in 0..W::NDIM {
                 self.m[i][j] -= g * dr.component(j);
             }
         }

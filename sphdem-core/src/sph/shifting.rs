@@ -15,7 +15,6 @@
 use super::Pair;
 use crate::lanes::{Lanes, PairVector, Wide};
 use crate::vector::Vector;
-use std::ops::{AddAssign, SubAssign};
 
 /// The sums one particle needs: ∇C, ∇ρ and the gradient of each velocity component (summed
 /// over one pair at a time, or on several lanes).
@@ -33,10 +32,7 @@ impl<V: PairVector> ShiftSums<V> {
     /// Add the contribution of neighbour b (volume `vol_b`) to particle a, with
     /// v_ab = v_a − v_b and ρ_ab = ρ_a − ρ_b.
     #[inline(always)]
-    pub fn add<W: PairVector>(&mut self, pair: &Pair<W>, vol_b: W::R, v_ab: W, dens_ab: W::R)
-    where
-        V: AddAssign<W> + SubAssign<W>,
-    {
+    pub fn add(&mut self, pair: &Pair<V>, vol_b: V::R, v_ab: V, dens_ab: V::R) {
         let g = pair.grad_w * vol_b;
         self.grad_c += g;
         // φ_b − φ_a = −(φ_a − φ_b)
